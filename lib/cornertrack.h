@@ -1,0 +1,12 @@
+/* cornertrack: the whole public API. */
+#ifndef CORNERTRACK_H
+#define CORNERTRACK_H
+
+#include "ct-error.h"
+#include "ct-image.h"
+#include "ct-params.h"
+#include "ct-rng.h"
+#include "ct-tracker.h"
+#include "klt/ct-klt.h"
+
+#endif

@@ -1,0 +1,92 @@
+/* The colour cue: Epanechnikov-weighted RGB 8x8x8 patch histograms (eq. 3)
+ * compared by the Bhattacharyya coefficient (eq. 9). */
+#include "ct-private.h"
+
+#include <math.h>
+#include <string.h>
+
+/* Visits every pixel of the patch with its kernel weight; returns the sum of
+ * weights, the 1 / C_h of eq. 3. */
+static float
+accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
+    ct_hist_scratch *scratch)
+{
+  int x0 = (int) ceilf (cx - h), x1 = (int) floorf (cx + h);
+  int y0 = (int) ceilf (cy - h), y1 = (int) floorf (cy + h);
+  if (x0 < 0) x0 = 0;
+  if (y0 < 0) y0 = 0;
+  if (x1 > map->width - 1) x1 = map->width - 1;
+  if (y1 > map->height - 1) y1 = map->height - 1;
+  float inv_h2 = 1.0f / (h * h), total = 0.0f;
+  for (int y = y0; y <= y1; y++) {
+    const uint16_t *row = map->bins + (size_t) y * map->width;
+    float dy2 = (y - cy) * (y - cy);
+    for (int x = x0; x <= x1; x++) {
+      float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
+      if (k <= 0.0f)
+        continue;
+      uint16_t u = row[x];
+      if (scratch != NULL && dense[u] == 0.0f)
+        scratch->touched[scratch->n_touched++] = u;
+      dense[u] += k;
+      total += k;
+    }
+  }
+  return total;
+}
+
+void
+ct_patch_histogram (const ct_binmap *map, float cx, float cy, float h,
+    float *out)
+{
+  memset (out, 0, CT_HIST_BINS * sizeof *out);
+  float total = accumulate (map, cx, cy, h, out, NULL);
+  if (total <= 0.0f)
+    return;
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    out[u] /= total;
+}
+
+double
+ct_bhattacharyya (const float *p, const float *q)
+{
+  double rho = 0.0;
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    rho += sqrt ((double) p[u] * q[u]);
+  return rho;
+}
+
+double
+ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
+    const float *ref, ct_hist_scratch *s)
+{
+  s->n_touched = 0;
+  float total = accumulate (map, cx, cy, h, s->dense, s);
+  double rho = 0.0;
+  for (int i = 0; i < s->n_touched; i++) {
+    uint16_t u = s->touched[i];
+    if (total > 0.0f)
+      rho += sqrt ((double) s->dense[u] / total * ref[u]);
+    s->dense[u] = 0.0f;
+  }
+  return rho;
+}
+
+double
+ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
+    const bool *visible, int n, float h, const float *refs,
+    ct_hist_scratch *scratch, int *n_visible)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (int i = 0; i < n; i++) {
+    if (!visible[i])
+      continue;
+    sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h,
+        refs + (size_t) i * CT_HIST_BINS, scratch);
+    count++;
+  }
+  if (n_visible != NULL)
+    *n_visible = count;
+  return count > 0 ? sum / count : 0.0;
+}

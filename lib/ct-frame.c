@@ -1,0 +1,151 @@
+/* Frame views: validation, luma, and the colour bin map of eq. 3.
+ *
+ * YUV frames are histogrammed in RGB too: each pixel is converted with BT.601
+ * before binning, so the colour model is the paper's RGB 8x8x8 whatever the
+ * input format, and a frame gives the same tracks as RGB or as I420. */
+#include "ct-private.h"
+
+#include "ct-error-private.h"
+
+static int
+clamp255 (int v)
+{
+  return v < 0 ? 0 : v > 255 ? 255 : v;
+}
+
+void
+ct_yuv_to_rgb (int y, int u, int v, int rgb[3])
+{
+  /* 16.16 fixed point of the BT.601 limited-range matrix. */
+  int c = (y - 16) * 76309, d = u - 128, e = v - 128;
+  rgb[0] = clamp255 ((c + 104597 * e + 32768) >> 16);
+  rgb[1] = clamp255 ((c - 25675 * d - 53279 * e + 32768) >> 16);
+  rgb[2] = clamp255 ((c + 132201 * d + 32768) >> 16);
+}
+
+/* Byte offsets of R, G, B within a packed pixel, and its size. */
+static bool
+packed_layout (ct_format f, int *r, int *g, int *b, int *bpp)
+{
+  switch (f) {
+    case CT_FORMAT_RGB: *r = 0; *g = 1; *b = 2; *bpp = 3; return true;
+    case CT_FORMAT_BGR: *r = 2; *g = 1; *b = 0; *bpp = 3; return true;
+    case CT_FORMAT_RGBX:
+    case CT_FORMAT_RGBA: *r = 0; *g = 1; *b = 2; *bpp = 4; return true;
+    case CT_FORMAT_BGRX:
+    case CT_FORMAT_BGRA: *r = 2; *g = 1; *b = 0; *bpp = 4; return true;
+    case CT_FORMAT_XRGB:
+    case CT_FORMAT_ARGB: *r = 1; *g = 2; *b = 3; *bpp = 4; return true;
+    case CT_FORMAT_XBGR:
+    case CT_FORMAT_ABGR: *r = 3; *g = 2; *b = 1; *bpp = 4; return true;
+    case CT_FORMAT_I420:
+    case CT_FORMAT_NV12: break;
+  }
+  return false;
+}
+
+ct_status
+ct_frame_validate (const ct_frame *f, ct_error *err)
+{
+  if (f == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "frame: NULL");
+  if (f->width < 8 || f->height < 8 || f->width > 32768 || f->height > 32768)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "frame: size %dx%d not in 8..32768", f->width, f->height);
+  int r, g, b, bpp;
+  if (packed_layout (f->format, &r, &g, &b, &bpp)) {
+    if (f->planes[0] == NULL || f->strides[0] < f->width * bpp)
+      return ct_error_set (err, CT_ERR_INVALID,
+          "frame: packed plane missing or stride %d < %d", f->strides[0],
+          f->width * bpp);
+    return CT_OK;
+  }
+  int cw = (f->width + 1) / 2;
+  if (f->format == CT_FORMAT_I420) {
+    if (!f->planes[0] || !f->planes[1] || !f->planes[2]
+        || f->strides[0] < f->width || f->strides[1] < cw
+        || f->strides[2] < cw)
+      return ct_error_set (err, CT_ERR_INVALID,
+          "frame: I420 plane missing or stride too small");
+    return CT_OK;
+  }
+  if (f->format == CT_FORMAT_NV12) {
+    if (!f->planes[0] || !f->planes[1] || f->strides[0] < f->width
+        || f->strides[1] < 2 * cw)
+      return ct_error_set (err, CT_ERR_INVALID,
+          "frame: NV12 plane missing or stride too small");
+    return CT_OK;
+  }
+  return ct_error_set (err, CT_ERR_INVALID, "frame: unknown format %d",
+      (int) f->format);
+}
+
+static void
+pixel_rgb (const ct_frame *f, int x, int y, int rgb[3])
+{
+  int r, g, b, bpp;
+  if (packed_layout (f->format, &r, &g, &b, &bpp)) {
+    const uint8_t *p = f->planes[0] + (size_t) y * f->strides[0] + x * bpp;
+    rgb[0] = p[r];
+    rgb[1] = p[g];
+    rgb[2] = p[b];
+    return;
+  }
+  int luma = f->planes[0][(size_t) y * f->strides[0] + x];
+  int u, v;
+  if (f->format == CT_FORMAT_I420) {
+    u = f->planes[1][(size_t) (y / 2) * f->strides[1] + x / 2];
+    v = f->planes[2][(size_t) (y / 2) * f->strides[2] + x / 2];
+  } else {
+    const uint8_t *uv = f->planes[1] + (size_t) (y / 2) * f->strides[1]
+        + (x / 2) * 2;
+    u = uv[0];
+    v = uv[1];
+  }
+  ct_yuv_to_rgb (luma, u, v, rgb);
+}
+
+void
+ct_binmap_fill (ct_binmap *map, const ct_frame *f, int x0, int y0, int x1,
+    int y1)
+{
+  if (x0 < 0) x0 = 0;
+  if (y0 < 0) y0 = 0;
+  if (x1 > map->width) x1 = map->width;
+  if (y1 > map->height) y1 = map->height;
+  for (int y = y0; y < y1; y++) {
+    uint16_t *row = map->bins + (size_t) y * map->width;
+    for (int x = x0; x < x1; x++) {
+      int rgb[3];
+      pixel_rgb (f, x, y, rgb);
+      row[x] = ct_rgb_bin (rgb[0], rgb[1], rgb[2]);
+    }
+  }
+}
+
+ct_status
+ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
+    ct_error *err)
+{
+  ct_status st = ct_frame_validate (f, err);
+  if (st != CT_OK)
+    return st;
+  if (dst == NULL || dst_stride < f->width)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "gray: no destination or stride %d < width %d", dst_stride, f->width);
+  int r, g, b, bpp;
+  bool packed = packed_layout (f->format, &r, &g, &b, &bpp);
+  for (int y = 0; y < f->height; y++) {
+    uint8_t *out = dst + (size_t) y * dst_stride;
+    const uint8_t *in = f->planes[0] + (size_t) y * f->strides[0];
+    if (!packed) {
+      for (int x = 0; x < f->width; x++)
+        out[x] = in[x];
+      continue;
+    }
+    for (int x = 0; x < f->width; x++, in += bpp)
+      out[x] = (uint8_t) ((66 * in[r] + 129 * in[g] + 25 * in[b] + 128) / 256
+          + 16);
+  }
+  return CT_OK;
+}

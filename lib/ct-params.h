@@ -1,0 +1,90 @@
+/* cornertrack: the tracker's parameters, with the paper's defaults.
+ *
+ * Section numbers and equations refer to Dore, Beoldo and Regazzoni,
+ * "Multitarget Tracking with a Corner-based Particle Filter". Where the paper
+ * fixes a value the default is the paper's; where it leaves one open, the
+ * comment says what we chose and why. */
+#ifndef CT_PARAMS_H
+#define CT_PARAMS_H
+
+#include "ct-error.h"
+#include "klt/ct-klt.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+  CT_ESTIMATE_MMSE, /* weighted mean of the particles (the paper's) */
+  CT_ESTIMATE_MAP   /* the particle of highest weight */
+} ct_estimate;
+
+typedef struct {
+  /* Corners per target, nx/2 in the paper: 8 (a 16-dimensional state).
+   * 1..32. */
+  int n_corners;
+  /* Particles per target: 160 as in sec. 5. 1..4096. */
+  int n_particles;
+  /* Shape weight of eq. 10; beta = 1 - alpha weighs colour. The paper leaves
+   * it open; 0.5 gives both cues equal say. [0, 1]. */
+  double alpha;
+  /* Standard deviation sigma_k(i) of the proposal of eq. 5, px. Open in the
+   * paper; 1.0 px is about a KLT window's localisation error. (0, 50]. */
+  double sigma;
+  /* Tra of eq. 5: frames a corner may stay unassociated before it is
+   * re-associated. Open in the paper; 5 frames (0.2 s at 25 fps) spans a
+   * short KLT dropout. 1..1000. */
+  int tra;
+  /* Radius h of the colour patch of eq. 3, px. Open in the paper; 6 px keeps
+   * a patch local to one corner at CIF resolution. 1..64. */
+  double patch_radius;
+  /* Distance unit of eq. 6, px: the paper writes exp(-d^2) with d in pixels,
+   * which is 1.0. (0, 50]. */
+  double shape_scale;
+  /* Re-association search radius, in units of sigma (sec. 4.1: "an area
+   * proportional to sigma"). Open in the paper; 8 sigma. (0, 100]. */
+  double reassoc_radius;
+  /* Largest difference, px per frame, between a candidate feature's motion and
+   * the target's for re-association ("similar motion"). (0, 100]. */
+  double reassoc_motion;
+  /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
+   * RMS distance, px, of the particles' corners from the estimate. Open in
+   * the paper; 2.0 px, about twice the per-frame spread a proposal of
+   * sigma 1 adds. 0 resamples every frame. [0, 1000]. */
+  double resample_threshold;
+  /* Extra half-width of the uniform prior window of eq. 1, in units of sigma,
+   * added to the largest KLT displacement (sec. 4.2): without it a still
+   * target has a window of zero size. [0, 100]. */
+  double window_margin;
+  /* 1 divides each weight by the proposal density q (eq. 1, the paper's);
+   * 0 leaves it out. See docs/parameters.md for the measured effect. */
+  int proposal_correction;
+  ct_estimate estimate;
+
+  /* Track management, not in the paper. */
+  int max_targets;          /* 1..1024; default 64 */
+  /* A target is lost when fewer than this fraction of its visible corners
+   * follow a tracked feature. [0, 1]; 0.25. */
+  double lost_fraction;
+  /* A lost target is dropped after this many consecutive lost frames.
+   * 0..100000; 25 (1 s at 25 fps). */
+  int lost_timeout;
+  /* Confidence at or above which a frame counts as confident. [0, 1]; 0.4 */
+  double confident_threshold;
+  /* New KLT features are searched only in target boxes grown by this margin,
+   * px, so that detection cost follows the targets. [0, 1000]; 16. */
+  double region_margin;
+
+  ct_klt_params klt;
+} ct_params;
+
+/* Fills p with the defaults documented above. */
+void ct_params_init (ct_params *p);
+
+/* Checks every field, the KLT ones included; names the first bad one. */
+ct_status ct_params_validate (const ct_params *p, ct_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

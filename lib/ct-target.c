@@ -1,0 +1,611 @@
+/* One target's particle filter: the association of its corners with KLT
+ * features, the choice of the branch of eq. 5 for each corner, the weights of
+ * eq. 1 with the likelihood of eq. 10, the estimate and the resampling. */
+#include "ct-private.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+bool
+ct_target_alloc (ct_target *tg, const ct_params *p)
+{
+  size_t np = (size_t) p->n_particles, n = (size_t) p->n_corners;
+  memset (tg, 0, sizeof *tg);
+  tg->particles = calloc (np * n, sizeof *tg->particles);
+  tg->spare = calloc (np * n, sizeof *tg->spare);
+  tg->logw = calloc (np, sizeof *tg->logw);
+  tg->w = calloc (np, sizeof *tg->w);
+  tg->logq = calloc (np, sizeof *tg->logq);
+  tg->index = calloc (np > n ? np : n, sizeof *tg->index);
+  tg->est = calloc (n, sizeof *tg->est);
+  tg->pub = calloc (n, sizeof *tg->pub);
+  tg->cs = calloc (n, sizeof *tg->cs);
+  tg->prop = calloc (n, sizeof *tg->prop);
+  tg->ref = calloc (n * CT_HIST_BINS, sizeof *tg->ref);
+  tg->visible = calloc (n, sizeof *tg->visible);
+  return tg->particles && tg->spare && tg->logw && tg->w && tg->logq
+      && tg->index && tg->est && tg->pub && tg->cs && tg->prop && tg->ref
+      && tg->visible;
+}
+
+void
+ct_target_release (ct_target *tg)
+{
+  free (tg->particles);
+  free (tg->spare);
+  free (tg->logw);
+  free (tg->w);
+  free (tg->logq);
+  free (tg->index);
+  free (tg->est);
+  free (tg->pub);
+  free (tg->cs);
+  free (tg->prop);
+  free (tg->ref);
+  free (tg->visible);
+  memset (tg, 0, sizeof *tg);
+}
+
+const ct_klt_feature *
+ct_find_feature (const ct_observation *obs, uint32_t id)
+{
+  int lo = 0, hi = obs->n_feats - 1;
+  while (lo <= hi) {
+    int mid = lo + (hi - lo) / 2;
+    uint32_t v = obs->feats[mid].id;
+    if (v == id)
+      return &obs->feats[mid];
+    if (v < id)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
+  }
+  return NULL;
+}
+
+bool
+ct_box_contains (const ct_box *b, float x, float y)
+{
+  return x >= b->x && y >= b->y && x <= b->x + b->w && y <= b->y + b->h;
+}
+
+bool
+ct_in_occlusion (const ct_step_ctx *ctx, float x, float y)
+{
+  for (int i = 0; i < ctx->n_occluders; i++)
+    if (ct_box_contains (&ctx->occluders[i], x, y))
+      return true;
+  return false;
+}
+
+static bool
+is_live (const ct_klt_feature *f)
+{
+  return f->status == CT_FEATURE_TRACKED || f->status == CT_FEATURE_NEW;
+}
+
+/* A feature is free for a corner when no other corner, of this target or of
+ * another, follows it already. */
+static bool
+is_taken (const ct_target *tg, int n, const ct_step_ctx *ctx, uint32_t id)
+{
+  for (int i = 0; i < n; i++)
+    if (tg->cs[i].feature == id)
+      return true;
+  for (int i = 0; i < ctx->n_taken; i++)
+    if (ctx->taken[i] == id)
+      return true;
+  return false;
+}
+
+static void
+mean_and_spread (const ct_pt *c, int n, float *cx, float *cy, float *sx,
+    float *sy)
+{
+  double mx = 0, my = 0, vx = 0, vy = 0;
+  for (int i = 0; i < n; i++) {
+    mx += c[i].x;
+    my += c[i].y;
+  }
+  mx /= n;
+  my /= n;
+  for (int i = 0; i < n; i++) {
+    vx += (c[i].x - mx) * (c[i].x - mx);
+    vy += (c[i].y - my) * (c[i].y - my);
+  }
+  *cx = (float) mx;
+  *cy = (float) my;
+  *sx = (float) sqrt (vx / n);
+  *sy = (float) sqrt (vy / n);
+}
+
+ct_box
+ct_target_box_from_corners (const ct_target *tg, const ct_pt *c, int n)
+{
+  float cx, cy, sx, sy;
+  mean_and_spread (c, n, &cx, &cy, &sx, &sy);
+  /* A spread that collapses (corners bunched on one feature) would shrink the
+   * box to nothing; a quarter of the initial spread is the floor. */
+  if (sx < 0.25f * tg->spread0_x)
+    sx = 0.25f * tg->spread0_x;
+  if (sy < 0.25f * tg->spread0_y)
+    sy = 0.25f * tg->spread0_y;
+  ct_box b;
+  b.w = tg->size_x * sx;
+  b.h = tg->size_y * sy;
+  b.x = cx + tg->off_x * sx - b.w / 2;
+  b.y = cy + tg->off_y * sy - b.h / 2;
+  return b;
+}
+
+static void
+fill_bins_around (const ct_observation *obs, const ct_pt *pts, size_t n_pts,
+    float h)
+{
+  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (size_t i = 0; i < n_pts; i++) {
+    x0 = fminf (x0, pts[i].x);
+    y0 = fminf (y0, pts[i].y);
+    x1 = fmaxf (x1, pts[i].x);
+    y1 = fmaxf (y1, pts[i].y);
+  }
+  if (!(x0 <= x1 && y0 <= y1))
+    return;
+  ct_binmap_fill (obs->map, obs->frame, (int) floorf (x0 - h) - 1,
+      (int) floorf (y0 - h) - 1, (int) ceilf (x1 + h) + 2,
+      (int) ceilf (y1 + h) + 2);
+}
+
+/* The colour reference H*_k: each corner's patch histogram at the estimate. */
+static void
+update_reference (ct_target *tg, const ct_observation *obs, int n, float h)
+{
+  for (int i = 0; i < n; i++)
+    ct_patch_histogram (obs->map, tg->est[i].x, tg->est[i].y, h,
+        tg->ref + (size_t) i * CT_HIST_BINS);
+}
+
+static ct_box
+clip_box (ct_box b, int width, int height)
+{
+  float x0 = fmaxf (b.x, 0.0f), y0 = fmaxf (b.y, 0.0f);
+  float x1 = fminf (b.x + b.w, (float) width);
+  float y1 = fminf (b.y + b.h, (float) height);
+  ct_box c = { x0, y0, fmaxf (x1 - x0, 0.0f), fmaxf (y1 - y0, 0.0f) };
+  return c;
+}
+
+void
+ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners, np = p->n_particles;
+  ct_box box = clip_box (tg->box, obs->width, obs->height);
+  /* Corners are drawn from the box less half a KLT window (at most 15% of a
+   * side): a feature on the rim has a window that straddles the background
+   * and is tracked with it. */
+  float half = p->klt.window_size / 2.0f;
+  float ix = fminf (half, 0.15f * box.w), iy = fminf (half, 0.15f * box.h);
+  ct_box inner = { box.x + ix, box.y + iy, box.w - 2 * ix, box.h - 2 * iy };
+
+  int count = 0;
+  for (int j = 0; j < obs->n_feats; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (!is_live (f) || !ct_box_contains (&inner, f->x, f->y)
+        || is_taken (tg, 0, ctx, f->id))
+      continue;
+    ctx->near[count].x = f->x;
+    ctx->near[count].y = f->y;
+    ctx->near_index[count++] = j;
+  }
+  ct_init_zones (ctx->near, ctx->zone_index, count, inner, n, ctx->rng,
+      tg->est, tg->index);
+
+  for (int i = 0; i < n; i++) {
+    ct_corner_state *cs = &tg->cs[i];
+    memset (cs, 0, sizeof *cs);
+    if (tg->index[i] >= 0) {
+      cs->feature = obs->feats[ctx->near_index[tg->index[i]]].id;
+      cs->mode = CT_MODE_KLT;
+    } else {
+      /* No feature in this zone: the corner searches for one at once. */
+      cs->lost_frames = p->tra;
+      cs->mode = CT_MODE_AR2;
+    }
+  }
+
+  /* The Gaussian prior of sec. 4.3, centred on the chosen corners. */
+  for (int m = 0; m < np; m++) {
+    for (int i = 0; i < n; i++) {
+      ct_pt *x = &tg->particles[(size_t) m * n + i];
+      x->x = tg->est[i].x + (float) (ct_rng_gaussian (ctx->rng) * p->sigma);
+      x->y = tg->est[i].y + (float) (ct_rng_gaussian (ctx->rng) * p->sigma);
+    }
+    tg->logw[m] = -log ((double) np);
+    tg->w[m] = 1.0 / np;
+  }
+
+  float h = (float) p->patch_radius;
+  fill_bins_around (obs, tg->est, (size_t) n, h);
+  update_reference (tg, obs, n, h);
+
+  float cx, cy, sx, sy;
+  mean_and_spread (tg->est, n, &cx, &cy, &sx, &sy);
+  sx = fmaxf (sx, fmaxf (1.0f, 0.1f * box.w));
+  sy = fmaxf (sy, fmaxf (1.0f, 0.1f * box.h));
+  tg->spread0_x = sx;
+  tg->spread0_y = sy;
+  tg->off_x = (box.x + box.w / 2 - cx) / sx;
+  tg->off_y = (box.y + box.h / 2 - cy) / sy;
+  tg->size_x = box.w / sx;
+  tg->size_y = box.h / sy;
+  tg->box = box;
+
+  int anchored = 0;
+  for (int i = 0; i < n; i++) {
+    anchored += tg->cs[i].feature != 0;
+    tg->pub[i].x = tg->est[i].x;
+    tg->pub[i].y = tg->est[i].y;
+    tg->pub[i].mode = tg->cs[i].mode;
+  }
+  tg->confidence = (float) anchored / n;
+  tg->state = CT_TRACK_TRACKING;
+  tg->lost_streak = 0;
+  tg->phase = CT_TARGET_ACTIVE;
+}
+
+/* Re-association (eq. 5, third branch): a tracked feature near where the
+ * corner should be and moving like the target. */
+static const ct_klt_feature *
+find_similar (const ct_target *tg, int n, const ct_observation *obs,
+    const ct_step_ctx *ctx, ct_pt predicted, float mvx, float mvy)
+{
+  double r = ctx->p->reassoc_radius * ctx->p->sigma, best = r * r;
+  double tol2 = ctx->p->reassoc_motion * ctx->p->reassoc_motion;
+  const ct_klt_feature *pick = NULL;
+  for (int j = 0; j < obs->n_feats; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (f->status != CT_FEATURE_TRACKED)
+      continue;
+    double dx = f->x - predicted.x, dy = f->y - predicted.y;
+    double d2 = dx * dx + dy * dy;
+    double ex = f->dx - mvx, ey = f->dy - mvy;
+    if (d2 > best || ex * ex + ey * ey > tol2)
+      continue;
+    if (ct_in_occlusion (ctx, f->x, f->y) || is_taken (tg, n, ctx, f->id))
+      continue;
+    best = d2;
+    pick = f;
+  }
+  return pick;
+}
+
+/* After a longer loss: any live feature inside the box, the one farthest from
+ * the other corners, so that the state keeps covering the object. */
+static const ct_klt_feature *
+find_in_box (const ct_target *tg, int n, int self, const ct_observation *obs,
+    const ct_step_ctx *ctx)
+{
+  double best = -1.0;
+  const ct_klt_feature *pick = NULL;
+  for (int j = 0; j < obs->n_feats; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (!is_live (f) || !ct_box_contains (&tg->box, f->x, f->y))
+      continue;
+    if (ct_in_occlusion (ctx, f->x, f->y) || is_taken (tg, n, ctx, f->id))
+      continue;
+    double nearest = INFINITY;
+    for (int i = 0; i < n; i++) {
+      if (i == self)
+        continue;
+      double dx = f->x - tg->est[i].x, dy = f->y - tg->est[i].y;
+      nearest = fmin (nearest, dx * dx + dy * dy);
+    }
+    if (nearest > best) {
+      best = nearest;
+      pick = f;
+    }
+  }
+  return pick;
+}
+
+/* Median of v[0..n), n <= 32; v is reordered. */
+float
+ct_median (float *v, int n)
+{
+  for (int i = 1; i < n; i++) {
+    float x = v[i];
+    int j = i - 1;
+    while (j >= 0 && v[j] > x) {
+      v[j + 1] = v[j];
+      j--;
+    }
+    v[j + 1] = x;
+  }
+  return n % 2 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
+}
+
+static void
+set_proposal (ct_corner_proposal *pr, ct_case kase, float mx, float my,
+    float var)
+{
+  pr->kase = kase;
+  pr->mx = mx;
+  pr->my = my;
+  pr->var = var;
+}
+
+void
+ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners;
+  float var = (float) (p->sigma * p->sigma);
+
+  /* The target's motion: the median KLT motion of its followed corners, or
+   * the mean of their last motions when none is followed. */
+  float mdx[32], mdy[32];
+  int followed = 0;
+  double lvx = 0, lvy = 0;
+  for (int i = 0; i < n; i++) {
+    const ct_corner_state *cs = &tg->cs[i];
+    lvx += cs->vx;
+    lvy += cs->vy;
+    const ct_klt_feature *f = cs->feature ? ct_find_feature (obs, cs->feature)
+        : NULL;
+    if (f && f->status == CT_FEATURE_TRACKED
+        && !ct_in_occlusion (ctx, tg->est[i].x, tg->est[i].y)) {
+      mdx[followed] = f->dx;
+      mdy[followed] = f->dy;
+      followed++;
+    }
+  }
+  double mvx = followed > 0 ? ct_median (mdx, followed) : lvx / n;
+  double mvy = followed > 0 ? ct_median (mdy, followed) : lvy / n;
+  double tol2 = p->reassoc_motion * p->reassoc_motion;
+
+  for (int i = 0; i < n; i++) {
+    ct_corner_state *cs = &tg->cs[i];
+    ct_corner_proposal *pr = &tg->prop[i];
+    const ct_klt_feature *f = cs->feature ? ct_find_feature (obs, cs->feature)
+        : NULL;
+    if (ct_in_occlusion (ctx, tg->est[i].x, tg->est[i].y)) {
+      /* Eq. 5, second branch, x_{k-1}(i) in O: the feature there may belong
+       * to the occluder, so the association is dropped and the corner keeps
+       * its last motion. */
+      cs->feature = 0;
+      cs->lost_frames++;
+      cs->mode = CT_MODE_OCCLUDED;
+      set_proposal (pr, CT_CASE_AR2, cs->vx, cs->vy, 2 * var);
+      continue;
+    }
+    /* A feature that moves unlike the rest of the target (three or more
+     * followed) is a distractor, such as background seen at the rim: a
+     * KLT failure for eq. 5. */
+    bool agrees = f && (followed < 3
+        || (f->dx - mvx) * (f->dx - mvx) + (f->dy - mvy) * (f->dy - mvy)
+        <= tol2);
+    if (f && f->status == CT_FEATURE_TRACKED && agrees) {
+      cs->vx = f->dx;
+      cs->vy = f->dy;
+      cs->lost_frames = 0;
+      cs->mode = CT_MODE_KLT;
+      set_proposal (pr, CT_CASE_KLT, f->dx, f->dy, var);
+      continue;
+    }
+    cs->feature = 0;
+    cs->lost_frames++;
+    const ct_klt_feature *s = NULL;
+    if (cs->lost_frames >= p->tra) {
+      ct_pt predicted = { tg->est[i].x + (float) mvx,
+        tg->est[i].y + (float) mvy };
+      s = find_similar (tg, n, obs, ctx, predicted, (float) mvx, (float) mvy);
+      if (s == NULL && cs->lost_frames >= 2 * p->tra)
+        s = find_in_box (tg, n, i, obs, ctx);
+    }
+    if (s != NULL) {
+      cs->feature = s->id;
+      cs->lost_frames = 0;
+      cs->vx = s->dx;
+      cs->vy = s->dy;
+      cs->mode = CT_MODE_REASSOCIATED;
+      set_proposal (pr, CT_CASE_FEATURE, s->x, s->y, var);
+    } else {
+      cs->mode = CT_MODE_AR2;
+      set_proposal (pr, CT_CASE_AR2, cs->vx, cs->vy, 2 * var);
+    }
+  }
+}
+
+/* The observed corners z_k(j) that can matter to this target's shape
+ * likelihood: live features within reach of its particles. */
+static int
+gather_observed (const ct_observation *obs, ct_step_ctx *ctx, ct_box reach)
+{
+  int count = 0;
+  for (int j = 0; j < obs->n_feats; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (is_live (f) && ct_box_contains (&reach, f->x, f->y)) {
+      ctx->near[count].x = f->x;
+      ctx->near[count].y = f->y;
+      count++;
+    }
+  }
+  return count;
+}
+
+static ct_box
+bounds_of (const ct_pt *pts, size_t n, float margin)
+{
+  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (size_t i = 0; i < n; i++) {
+    x0 = fminf (x0, pts[i].x);
+    y0 = fminf (y0, pts[i].y);
+    x1 = fmaxf (x1, pts[i].x);
+    y1 = fmaxf (y1, pts[i].y);
+  }
+  ct_box b = { x0 - margin, y0 - margin, x1 - x0 + 2 * margin,
+    y1 - y0 + 2 * margin };
+  return b;
+}
+
+/* Eq. 1 in the log domain for every drawn particle; the drawn states are in
+ * tg->spare, their log q in tg->logq. */
+static void
+weigh (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
+    double window)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners, np = p->n_particles;
+  float h = (float) p->patch_radius;
+  size_t total = (size_t) np * n;
+  ct_box reach = bounds_of (tg->spare, total, (float) (5.0 * p->shape_scale));
+  int n_z = gather_observed (obs, ctx, reach);
+  fill_bins_around (obs, tg->spare, total, h);
+
+  bool any_inside = false;
+  for (int m = 0; m < np; m++) {
+    const ct_pt *prev = tg->particles + (size_t) m * n;
+    const ct_pt *cur = tg->spare + (size_t) m * n;
+    for (int i = 0; i < n; i++)
+      tg->visible[i] = !ct_in_occlusion (ctx, cur[i].x, cur[i].y);
+    int n_vis = 0;
+    double colour = ct_colour_likelihood (obs->map, cur, tg->visible, n, h,
+        tg->ref, ctx->hist, &n_vis);
+    /* With every corner hidden nothing is observed: the likelihood is flat. */
+    double lik = 1.0;
+    if (n_vis > 0) {
+      double shape = ct_shape_likelihood (cur, tg->visible, n, ctx->near, n_z,
+          p->shape_scale);
+      lik = ct_mixed_likelihood (p->alpha, shape, colour);
+    }
+    double lw = tg->logw[m] + log (lik);
+    if (p->proposal_correction)
+      lw -= tg->logq[m];
+    /* tg->w keeps the weight without the prior's window, for the case where
+     * the window rejects every particle. */
+    tg->w[m] = lw;
+    bool inside = ct_prior_inside (prev, cur, tg->prop, n, window);
+    any_inside |= inside;
+    tg->logw[m] = inside ? lw : -INFINITY;
+  }
+  if (!any_inside)
+    memcpy (tg->logw, tg->w, (size_t) np * sizeof *tg->logw);
+}
+
+static void
+resample (ct_target *tg, const ct_params *p, ct_rng *rng)
+{
+  int n = p->n_corners, np = p->n_particles;
+  ct_systematic_resample (tg->w, np, rng, tg->index);
+  for (int m = 0; m < np; m++)
+    memcpy (tg->spare + (size_t) m * n,
+        tg->particles + (size_t) tg->index[m] * n, (size_t) n * sizeof (ct_pt));
+  ct_pt *t = tg->particles;
+  tg->particles = tg->spare;
+  tg->spare = t;
+  for (int m = 0; m < np; m++) {
+    tg->w[m] = 1.0 / np;
+    tg->logw[m] = -log ((double) np);
+  }
+  tg->resamples++;
+}
+
+static float
+visible_fraction (ct_box b, int width, int height)
+{
+  if (b.w <= 0 || b.h <= 0)
+    return 0.0f;
+  ct_box c = clip_box (b, width, height);
+  return (c.w * c.h) / (b.w * b.h);
+}
+
+static void
+update_state (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
+    double colour)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners, anchored = 0, occluded = 0;
+  for (int i = 0; i < n; i++) {
+    ct_corner_mode mode = tg->cs[i].mode;
+    anchored += mode == CT_MODE_KLT || mode == CT_MODE_REASSOCIATED;
+    occluded += mode == CT_MODE_OCCLUDED;
+    tg->pub[i].x = tg->est[i].x;
+    tg->pub[i].y = tg->est[i].y;
+    tg->pub[i].mode = mode;
+  }
+  int visible = n - occluded;
+  tg->confidence = visible > 0
+      ? (float) ((double) anchored / n * fmax (colour, 0.0)) : 0.0f;
+
+  float cx = tg->box.x + tg->box.w / 2, cy = tg->box.y + tg->box.h / 2;
+  bool outside = cx < 0 || cy < 0 || cx >= obs->width || cy >= obs->height
+      || visible_fraction (tg->box, obs->width, obs->height) < 0.25f;
+  if (outside)
+    tg->state = CT_TRACK_LOST;
+  else if (2 * occluded >= n)
+    tg->state = CT_TRACK_OCCLUDED;
+  else if (anchored < p->lost_fraction * visible)
+    tg->state = CT_TRACK_LOST;
+  else
+    tg->state = CT_TRACK_TRACKING;
+  tg->lost_streak = tg->state == CT_TRACK_LOST ? tg->lost_streak + 1 : 0;
+  tg->age++;
+  tg->since_confident = tg->confidence >= p->confident_threshold
+      ? 0 : tg->since_confident + 1;
+}
+
+void
+ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners, np = p->n_particles;
+  float h = (float) p->patch_radius;
+
+  ct_target_choose_proposals (tg, obs, ctx);
+
+  /* The prior's window (sec. 4.2): the largest displacement any corner's
+   * proposal makes, plus a margin for the proposal's own spread. */
+  double window = 0.0;
+  for (int i = 0; i < n; i++)
+    if (tg->prop[i].kase != CT_CASE_FEATURE)
+      window = fmax (window, hypot (tg->prop[i].mx, tg->prop[i].my));
+  window += p->window_margin * p->sigma;
+
+  for (int m = 0; m < np; m++) {
+    double lq = 0.0;
+    for (int i = 0; i < n; i++)
+      lq += ct_proposal_draw (&tg->prop[i],
+          tg->particles[(size_t) m * n + i], ctx->rng,
+          &tg->spare[(size_t) m * n + i]);
+    tg->logq[m] = lq;
+  }
+  weigh (tg, obs, ctx, window);
+
+  ct_pt *t = tg->particles;
+  tg->particles = tg->spare;
+  tg->spare = t;
+
+  ct_normalise_weights (tg->logw, tg->w, np);
+  ct_estimate_state (tg->particles, tg->w, np, n, p->estimate, tg->est);
+  if (ct_estimate_spread (tg->particles, tg->w, np, n, tg->est)
+      > p->resample_threshold)
+    resample (tg, p, ctx->rng);
+  else
+    for (int m = 0; m < np; m++)
+      tg->logw[m] = log (tg->w[m]);
+
+  fill_bins_around (obs, tg->est, (size_t) n, h);
+  double colour = 0.0;
+  int n_vis = 0;
+  for (int i = 0; i < n; i++)
+    tg->visible[i] = tg->cs[i].mode != CT_MODE_OCCLUDED;
+  colour = ct_colour_likelihood (obs->map, tg->est, tg->visible, n, h, tg->ref,
+      ctx->hist, &n_vis);
+  update_reference (tg, obs, n, h);
+
+  tg->box = ct_target_box_from_corners (tg, tg->est, n);
+  update_state (tg, obs, ctx, colour);
+}

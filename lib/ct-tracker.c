@@ -1,0 +1,368 @@
+/* The multi-target tracker: one KLT pass per frame shared by every target,
+ * occlusion areas from the other targets' boxes, ids, loss and dropping. */
+#include "ct-private.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ct-error-private.h"
+
+struct ct_tracker {
+  ct_params p;
+  ct_rng *rng;
+  ct_klt *klt;
+  ct_target *targets;   /* max_targets slots, allocated once */
+  uint32_t next_id;
+  ct_binmap map;
+
+  ct_track *tracks;
+  int n_tracks;
+  uint32_t *dropped;
+  int n_dropped;
+  ct_timing timing;
+
+  /* Per-frame scratch, sized at creation. */
+  ct_box *regions;
+  ct_box *boxes;        /* every slot's box before this frame's step */
+  ct_box *occluders;
+  uint32_t *taken;
+  ct_pt *near;
+  int *near_index, *zone_index;
+  ct_hist_scratch hist;
+};
+
+static double
+now_ms (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+ct_status
+ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
+    ct_error *err)
+{
+  if (out == NULL || rng == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "tracker: NULL out or rng");
+  *out = NULL;
+  ct_status st = ct_params_validate (p, err);
+  if (st != CT_OK)
+    return st;
+  ct_tracker *t = calloc (1, sizeof *t);
+  if (t == NULL)
+    return ct_error_set (err, CT_ERR_NOMEM, "tracker: out of memory");
+  t->p = *p;
+  t->rng = rng;
+  t->next_id = 1;
+  st = ct_klt_new (&p->klt, &t->klt, err);
+  if (st != CT_OK) {
+    free (t);
+    return st;
+  }
+  size_t nt = (size_t) p->max_targets, nf = 2 * (size_t) p->klt.max_features;
+  t->targets = calloc (nt, sizeof *t->targets);
+  t->tracks = calloc (nt, sizeof *t->tracks);
+  t->dropped = calloc (nt, sizeof *t->dropped);
+  t->regions = calloc (nt, sizeof *t->regions);
+  t->boxes = calloc (nt, sizeof *t->boxes);
+  t->occluders = calloc (nt, sizeof *t->occluders);
+  t->taken = calloc (nt * (size_t) p->n_corners, sizeof *t->taken);
+  t->near = calloc (nf, sizeof *t->near);
+  t->near_index = calloc (nf, sizeof *t->near_index);
+  t->zone_index = calloc (nf, sizeof *t->zone_index);
+  bool ok = t->targets && t->tracks && t->dropped && t->regions && t->boxes
+      && t->occluders && t->taken && t->near && t->near_index && t->zone_index;
+  for (size_t i = 0; ok && i < nt; i++)
+    ok = ct_target_alloc (&t->targets[i], p);
+  if (!ok) {
+    ct_tracker_free (t);
+    return ct_error_set (err, CT_ERR_NOMEM, "tracker: out of memory");
+  }
+  *out = t;
+  return CT_OK;
+}
+
+void
+ct_tracker_free (ct_tracker *t)
+{
+  if (t == NULL)
+    return;
+  if (t->targets != NULL)
+    for (int i = 0; i < t->p.max_targets; i++)
+      ct_target_release (&t->targets[i]);
+  ct_klt_free (t->klt);
+  free (t->targets);
+  free (t->tracks);
+  free (t->dropped);
+  free (t->regions);
+  free (t->boxes);
+  free (t->occluders);
+  free (t->taken);
+  free (t->near);
+  free (t->near_index);
+  free (t->zone_index);
+  free (t->map.bins);
+  free (t);
+}
+
+static ct_target *
+find_target (ct_tracker *t, uint32_t id)
+{
+  for (int i = 0; i < t->p.max_targets; i++)
+    if (t->targets[i].phase != CT_TARGET_FREE && t->targets[i].id == id)
+      return &t->targets[i];
+  return NULL;
+}
+
+ct_status
+ct_tracker_add_target (ct_tracker *t, const ct_box *box,
+    uint32_t requested_id, uint32_t *out_id, ct_error *err)
+{
+  if (t == NULL || box == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "add: NULL tracker or box");
+  if (!(isfinite (box->x) && isfinite (box->y) && box->w > 0 && box->h > 0
+          && isfinite (box->w) && isfinite (box->h)))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "add: box %gx%g at (%g, %g) has no area", box->w, box->h, box->x,
+        box->y);
+  if (requested_id != 0 && find_target (t, requested_id) != NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "add: id %u is in use",
+        requested_id);
+  if (requested_id == 0 && t->next_id == UINT32_MAX)
+    return ct_error_set (err, CT_ERR_FULL, "add: ids exhausted");
+  ct_target *tg = NULL;
+  for (int i = 0; i < t->p.max_targets && tg == NULL; i++)
+    if (t->targets[i].phase == CT_TARGET_FREE)
+      tg = &t->targets[i];
+  if (tg == NULL)
+    return ct_error_set (err, CT_ERR_FULL, "add: %d targets already",
+        t->p.max_targets);
+  uint32_t id = requested_id != 0 ? requested_id : t->next_id;
+  if (id >= t->next_id)
+    t->next_id = id == UINT32_MAX ? UINT32_MAX : id + 1;
+  tg->id = id;
+  tg->box = *box;
+  tg->phase = CT_TARGET_PENDING;
+  tg->age = tg->since_confident = tg->lost_streak = tg->resamples = 0;
+  tg->confidence = 0.0f;
+  tg->state = CT_TRACK_TRACKING;
+  if (out_id != NULL)
+    *out_id = id;
+  return CT_OK;
+}
+
+static void
+publish (ct_tracker *t)
+{
+  int n = 0;
+  for (int i = 0; i < t->p.max_targets; i++) {
+    const ct_target *tg = &t->targets[i];
+    if (tg->phase != CT_TARGET_ACTIVE)
+      continue;
+    ct_track tr = { tg->id, tg->box, t->p.n_corners, tg->pub, tg->confidence,
+      tg->state, tg->age, tg->since_confident };
+    int j = n++;
+    while (j > 0 && t->tracks[j - 1].id > tr.id) {
+      t->tracks[j] = t->tracks[j - 1];
+      j--;
+    }
+    t->tracks[j] = tr;
+  }
+  t->n_tracks = n;
+}
+
+ct_status
+ct_tracker_remove_target (ct_tracker *t, uint32_t id)
+{
+  ct_target *tg = t ? find_target (t, id) : NULL;
+  if (tg == NULL)
+    return CT_ERR_NOT_FOUND;
+  tg->phase = CT_TARGET_FREE;
+  publish (t);
+  return CT_OK;
+}
+
+void
+ct_tracker_reset (ct_tracker *t)
+{
+  if (t == NULL)
+    return;
+  for (int i = 0; i < t->p.max_targets; i++)
+    t->targets[i].phase = CT_TARGET_FREE;
+  ct_klt_reset (t->klt);
+  t->n_tracks = t->n_dropped = 0;
+}
+
+void
+ct_tracker_restart (ct_tracker *t)
+{
+  if (t == NULL)
+    return;
+  ct_klt_reset (t->klt);
+  for (int i = 0; i < t->p.max_targets; i++)
+    if (t->targets[i].phase == CT_TARGET_ACTIVE)
+      t->targets[i].phase = CT_TARGET_PENDING;
+}
+
+ct_status
+ct_tracker_rescale (ct_tracker *t, double sx, double sy, ct_error *err)
+{
+  if (t == NULL || !(sx > 0 && sy > 0 && isfinite (sx) && isfinite (sy)))
+    return ct_error_set (err, CT_ERR_INVALID, "rescale: bad factors");
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_box *b = &t->targets[i].box;
+    b->x = (float) (b->x * sx);
+    b->y = (float) (b->y * sy);
+    b->w = (float) (b->w * sx);
+    b->h = (float) (b->h * sy);
+  }
+  /* Features do not survive a resolution change: each target starts again
+   * inside its scaled box. */
+  ct_tracker_restart (t);
+  publish (t);
+  return CT_OK;
+}
+
+int
+ct_tracker_n_targets (const ct_tracker *t)
+{
+  int n = 0;
+  for (int i = 0; t != NULL && i < t->p.max_targets; i++)
+    n += t->targets[i].phase != CT_TARGET_FREE;
+  return n;
+}
+
+const ct_track *
+ct_tracker_get_tracks (const ct_tracker *t, int *n_tracks)
+{
+  if (n_tracks != NULL)
+    *n_tracks = t ? t->n_tracks : 0;
+  return t ? t->tracks : NULL;
+}
+
+const uint32_t *
+ct_tracker_get_dropped (const ct_tracker *t, int *n_dropped)
+{
+  if (n_dropped != NULL)
+    *n_dropped = t ? t->n_dropped : 0;
+  return t ? t->dropped : NULL;
+}
+
+ct_timing
+ct_tracker_get_timing (const ct_tracker *t)
+{
+  ct_timing none = { 0, 0 };
+  return t ? t->timing : none;
+}
+
+static ct_status
+ensure_map (ct_tracker *t, int width, int height, ct_error *err)
+{
+  if (t->map.width == width && t->map.height == height)
+    return CT_OK;
+  uint16_t *bins = malloc ((size_t) width * height * sizeof *bins);
+  if (bins == NULL)
+    return ct_error_set (err, CT_ERR_NOMEM, "tracker: no memory for %dx%d",
+        width, height);
+  free (t->map.bins);
+  t->map.bins = bins;
+  t->map.width = width;
+  t->map.height = height;
+  return CT_OK;
+}
+
+/* Occlusion areas and held features for slot self: everything the other
+ * targets had before this frame. */
+static void
+context_for (ct_tracker *t, int self, ct_step_ctx *ctx)
+{
+  ctx->n_occluders = 0;
+  ctx->n_taken = 0;
+  for (int i = 0; i < t->p.max_targets; i++) {
+    const ct_target *o = &t->targets[i];
+    if (i == self || o->phase != CT_TARGET_ACTIVE)
+      continue;
+    t->occluders[ctx->n_occluders++] = t->boxes[i];
+    for (int c = 0; c < t->p.n_corners; c++)
+      if (o->cs[c].feature != 0)
+        t->taken[ctx->n_taken++] = o->cs[c].feature;
+  }
+}
+
+ct_status
+ct_tracker_process (ct_tracker *t, const ct_frame *colour,
+    const ct_gray_view *gray, ct_error *err)
+{
+  if (t == NULL || gray == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "process: NULL argument");
+  ct_status st = ct_frame_validate (colour, err);
+  if (st != CT_OK)
+    return st;
+  if (gray->width != colour->width || gray->height != colour->height)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "process: gray %dx%d does not match colour %dx%d", gray->width,
+        gray->height, colour->width, colour->height);
+  t->n_dropped = 0;
+  t->timing.klt_ms = t->timing.filter_ms = 0.0;
+
+  int n_regions = 0;
+  float margin = (float) t->p.region_margin;
+  for (int i = 0; i < t->p.max_targets; i++) {
+    const ct_target *tg = &t->targets[i];
+    t->boxes[i] = tg->box;
+    if (tg->phase == CT_TARGET_FREE)
+      continue;
+    ct_box r = { tg->box.x - margin, tg->box.y - margin,
+      tg->box.w + 2 * margin, tg->box.h + 2 * margin };
+    t->regions[n_regions++] = r;
+  }
+  if (n_regions == 0) {
+    /* Nothing to follow: the next target starts from a fresh detection. */
+    ct_klt_reset (t->klt);
+    t->n_tracks = 0;
+    return CT_OK;
+  }
+  st = ensure_map (t, colour->width, colour->height, err);
+  if (st != CT_OK)
+    return st;
+
+  double t0 = now_ms ();
+  st = ct_klt_process (t->klt, gray, t->regions, n_regions, err);
+  if (st != CT_OK)
+    return st;
+  double t1 = now_ms ();
+
+  ct_observation obs = { NULL, 0, colour, &t->map, colour->width,
+    colour->height };
+  obs.feats = ct_klt_features (t->klt, &obs.n_feats);
+  ct_step_ctx ctx = { &t->p, t->rng, t->occluders, 0, t->taken, 0, t->near,
+    t->near_index, t->zone_index, &t->hist };
+
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_target *tg = &t->targets[i];
+    if (tg->phase == CT_TARGET_FREE)
+      continue;
+    context_for (t, i, &ctx);
+    if (tg->phase == CT_TARGET_PENDING) {
+      ct_target_init (tg, &obs, &ctx);
+      if (tg->box.w <= 0 || tg->box.h <= 0) {
+        /* The whole initial box lies outside the frame. */
+        tg->phase = CT_TARGET_FREE;
+        t->dropped[t->n_dropped++] = tg->id;
+      }
+      continue;
+    }
+    ct_target_step (tg, &obs, &ctx);
+    if (tg->state == CT_TRACK_LOST && tg->lost_streak > t->p.lost_timeout) {
+      tg->phase = CT_TARGET_FREE;
+      t->dropped[t->n_dropped++] = tg->id;
+    }
+  }
+  publish (t);
+  t->timing.klt_ms = t1 - t0;
+  t->timing.filter_ms = now_ms () - t1;
+  return CT_OK;
+}

@@ -1,0 +1,123 @@
+/* cornertrack: the multi-target corner-based particle filter.
+ *
+ * One tracker follows one video stream. Targets are added with a box; at the
+ * next frame each gets n_corners corners chosen by zones of that box (sec.
+ * 4.3), then every frame runs one KLT pass shared by all targets and one
+ * particle filter per target (sec. 4.1-4.2). */
+#ifndef CT_TRACKER_H
+#define CT_TRACKER_H
+
+#include <stdint.h>
+
+#include "ct-error.h"
+#include "ct-image.h"
+#include "ct-params.h"
+#include "ct-rng.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Which branch of eq. 5 moved a corner in the last frame. */
+typedef enum {
+  CT_MODE_KLT,          /* its feature was tracked: KLT motion */
+  CT_MODE_AR2,          /* its feature is lost: last motion, doubled variance */
+  CT_MODE_REASSOCIATED, /* moved onto a new feature (similar motion nearby, or
+                         * after a longer loss any feature in the box) */
+  CT_MODE_OCCLUDED      /* inside another target's box: last motion, and left
+                         * out of the likelihood */
+} ct_corner_mode;
+
+typedef enum {
+  CT_TRACK_TRACKING,
+  CT_TRACK_OCCLUDED, /* half or more of the corners lie in other targets */
+  CT_TRACK_LOST      /* too few corners follow features, or the box left the
+                      * image; dropped after lost_timeout such frames */
+} ct_track_state;
+
+typedef struct {
+  float x, y;
+  ct_corner_mode mode;
+} ct_corner;
+
+typedef struct {
+  uint32_t id;
+  ct_box box;               /* not clipped to the frame */
+  int n_corners;
+  const ct_corner *corners; /* n_corners, owned by the tracker */
+  float confidence;         /* [0, 1]: followed corners times colour match */
+  ct_track_state state;
+  int age;                  /* frames processed since the target started */
+  int since_confident;      /* frames since confidence >= confident_threshold */
+} ct_track;
+
+/* Milliseconds the last ct_tracker_process() spent, for benchmarks. */
+typedef struct {
+  double klt_ms;
+  double filter_ms;
+} ct_timing;
+
+typedef struct ct_tracker ct_tracker;
+
+/* Creates a tracker. rng is borrowed: the caller seeds it, keeps it alive
+ * while the tracker lives, and draws nothing else from it meanwhile. All the
+ * tracker's memory but the per-resolution colour map is taken here. */
+ct_status ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
+    ct_error *err);
+void ct_tracker_free (ct_tracker *t);
+
+/* Adds a target that starts at the next processed frame. requested_id 0 picks
+ * the next free id; any other must not be in use. Ids are never reused, even
+ * after removal or reset. The box must have a positive area; it is clipped to
+ * the next frame. *out_id may be NULL. */
+ct_status ct_tracker_add_target (ct_tracker *t, const ct_box *box,
+    uint32_t requested_id, uint32_t *out_id, ct_error *err);
+
+/* Removes a target at once; CT_ERR_NOT_FOUND when there is none with id. */
+ct_status ct_tracker_remove_target (ct_tracker *t, uint32_t id);
+
+/* Removes every target and forgets the previous frame; ids continue. */
+void ct_tracker_reset (ct_tracker *t);
+
+/* Forgets the previous frame but keeps the targets, for a discontinuity
+ * (seek, flush): the next frame re-detects features and every target is
+ * re-initialised inside its last box instead of tracked across the jump. */
+void ct_tracker_restart (ct_tracker *t);
+
+/* Scales every target (and forgets the previous frame), for a change of
+ * resolution by sx, sy > 0. */
+ct_status ct_tracker_rescale (ct_tracker *t, double sx, double sy,
+    ct_error *err);
+
+/* Runs one frame. colour and gray are borrowed for the call; gray is the
+ * luma of colour, same width and height (for I420 and NV12 it can be the Y
+ * plane itself; ct_frame_to_gray() makes one for packed formats). */
+ct_status ct_tracker_process (ct_tracker *t, const ct_frame *colour,
+    const ct_gray_view *gray, ct_error *err);
+
+/* The targets after the last frame, in id order; owned by the tracker, valid
+ * until the next call that changes it. Targets added since are not listed. */
+const ct_track *ct_tracker_get_tracks (const ct_tracker *t, int *n_tracks);
+
+/* The ids the last ct_tracker_process() dropped (lost too long), owned by the
+ * tracker like the tracks. */
+const uint32_t *ct_tracker_get_dropped (const ct_tracker *t, int *n_dropped);
+
+/* Number of targets, pending ones included. */
+int ct_tracker_n_targets (const ct_tracker *t);
+
+ct_timing ct_tracker_get_timing (const ct_tracker *t);
+
+/* Writes the BT.601 limited-range luma of a packed RGB-family frame into dst
+ * (width x height, dst_stride bytes a row); for I420 and NV12 copies the Y
+ * plane. Matches the Y that a YUV conversion of the same frame carries. */
+ct_status ct_frame_to_gray (const ct_frame *frame, uint8_t *dst,
+    int dst_stride, ct_error *err);
+
+/* Checks a frame view: known format, size, planes, strides. */
+ct_status ct_frame_validate (const ct_frame *frame, ct_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,351 @@
+/* The one C++ file of cornertrack: OpenCV's Shi-Tomasi detector and pyramidal
+ * Lucas-Kanade behind the C API of ct-klt.h. Every entry point catches every
+ * exception; OpenCV types never leave this file. */
+#include "ct-klt.h"
+
+#include <cmath>
+#include <new>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "ct-error-private.h"
+
+struct ct_klt {
+  ct_klt_params params;
+  cv::Size win;
+  int width = 0, height = 0;
+  uint32_t next_id = 1;
+  bool have_prev = false;
+
+  /* Kept across frames and swapped, so that steady state allocates nothing:
+   * OpenCV reuses a pyramid level whose size and type already match. */
+  std::vector<cv::Mat> pyr_prev, pyr_cur;
+  cv::Mat mask;
+  std::vector<cv::Point2f> prev_pts, next_pts, back_pts, corners;
+  std::vector<uchar> status, back_status;
+  std::vector<float> residual, back_residual;
+  std::vector<ct_klt_feature> feats, out;
+};
+
+extern "C" void
+ct_klt_params_init (ct_klt_params *p)
+{
+  p->max_features = 500;
+  p->quality_level = 0.01;
+  p->min_distance = 5.0;
+  p->window_size = 15;
+  p->pyramid_levels = 3;
+  p->fb_threshold = 1.0;
+  p->max_residual = 20.0;
+  p->max_iterations = 30;
+  p->epsilon = 0.01;
+  p->min_eigen = 1e-4;
+}
+
+extern "C" ct_status
+ct_klt_params_validate (const ct_klt_params *p, ct_error *err)
+{
+  if (p == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "klt: params is NULL");
+  if (p->max_features < 1 || p->max_features > 100000)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: max_features %d not in 1..100000", p->max_features);
+  if (!(p->quality_level > 0.0 && p->quality_level < 1.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: quality_level %g not in (0, 1)", p->quality_level);
+  if (!(p->min_distance >= 0.0 && p->min_distance < 1000.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: min_distance %g not in [0, 1000)", p->min_distance);
+  if (p->window_size < 5 || p->window_size > 63 || p->window_size % 2 == 0)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: window_size %d is not odd in 5..63", p->window_size);
+  if (p->pyramid_levels < 0 || p->pyramid_levels > 8)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: pyramid_levels %d not in 0..8", p->pyramid_levels);
+  if (!(p->fb_threshold > 0.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: fb_threshold %g is not positive", p->fb_threshold);
+  if (!(p->max_residual > 0.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: max_residual %g is not positive", p->max_residual);
+  if (p->max_iterations < 1 || p->max_iterations > 100)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: max_iterations %d not in 1..100", p->max_iterations);
+  if (!(p->epsilon > 0.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: epsilon %g is not positive", p->epsilon);
+  if (!(p->min_eigen > 0.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: min_eigen %g is not positive", p->min_eigen);
+  return CT_OK;
+}
+
+extern "C" ct_status
+ct_klt_new (const ct_klt_params *p, ct_klt **out, ct_error *err)
+{
+  if (out == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "klt: out is NULL");
+  *out = NULL;
+  ct_status st = ct_klt_params_validate (p, err);
+  if (st != CT_OK)
+    return st;
+  try {
+    ct_klt *klt = new ct_klt ();
+    klt->params = *p;
+    klt->win = cv::Size (p->window_size, p->window_size);
+    size_t cap = (size_t) p->max_features;
+    klt->prev_pts.reserve (cap);
+    klt->next_pts.reserve (cap);
+    klt->back_pts.reserve (cap);
+    klt->corners.reserve (cap);
+    klt->status.reserve (cap);
+    klt->back_status.reserve (cap);
+    klt->residual.reserve (cap);
+    klt->back_residual.reserve (cap);
+    /* Live features plus those reported lost this frame. */
+    klt->feats.reserve (2 * cap);
+    klt->out.reserve (2 * cap);
+    *out = klt;
+    return CT_OK;
+  } catch (const std::bad_alloc &) {
+    return ct_error_set (err, CT_ERR_NOMEM, "klt: out of memory");
+  } catch (...) {
+    return ct_error_set (err, CT_ERR_INTERNAL, "klt: context creation failed");
+  }
+}
+
+extern "C" void
+ct_klt_free (ct_klt *klt)
+{
+  try {
+    delete klt;
+  } catch (...) {
+    /* A destructor that throws leaves nothing for the caller to do. */
+  }
+}
+
+static void
+forget (ct_klt *klt)
+{
+  klt->have_prev = false;
+  klt->feats.clear ();
+  klt->out.clear ();
+}
+
+extern "C" void
+ct_klt_reset (ct_klt *klt)
+{
+  if (klt != NULL)
+    forget (klt);
+}
+
+static bool
+inside (const ct_klt *klt, const cv::Point2f &p)
+{
+  return p.x >= 0.0f && p.y >= 0.0f && p.x <= (float) (klt->width - 1)
+      && p.y <= (float) (klt->height - 1);
+}
+
+/* Follows every live feature of the previous frame into the current one and
+ * writes the outcome into klt->out, in id order. */
+static void
+track (ct_klt *klt)
+{
+  const ct_klt_params &p = klt->params;
+  klt->prev_pts.clear ();
+  for (const ct_klt_feature &f : klt->feats)
+    if (f.status == CT_FEATURE_TRACKED || f.status == CT_FEATURE_NEW)
+      klt->prev_pts.emplace_back (f.x, f.y);
+  if (klt->prev_pts.empty ())
+    return;
+
+  cv::TermCriteria crit (cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+      p.max_iterations, p.epsilon);
+  cv::calcOpticalFlowPyrLK (klt->pyr_prev, klt->pyr_cur, klt->prev_pts,
+      klt->next_pts, klt->status, klt->residual, klt->win, p.pyramid_levels,
+      crit, 0, p.min_eigen);
+  klt->back_pts = klt->prev_pts;
+  cv::calcOpticalFlowPyrLK (klt->pyr_cur, klt->pyr_prev, klt->next_pts,
+      klt->back_pts, klt->back_status, klt->back_residual, klt->win,
+      p.pyramid_levels, crit, cv::OPTFLOW_USE_INITIAL_FLOW, p.min_eigen);
+
+  size_t k = 0;
+  for (const ct_klt_feature &f : klt->feats) {
+    if (f.status != CT_FEATURE_TRACKED && f.status != CT_FEATURE_NEW)
+      continue;
+    ct_klt_feature g = f;
+    const cv::Point2f &q = klt->next_pts[k];
+    g.reason = CT_LOST_NONE;
+    if (!inside (klt, q) || !std::isfinite (q.x) || !std::isfinite (q.y)) {
+      g.status = CT_FEATURE_OUT_OF_BOUNDS;
+    } else if (!klt->status[k]) {
+      g.status = CT_FEATURE_LOST;
+      g.reason = CT_LOST_NOT_FOUND;
+    } else if (klt->residual[k] > p.max_residual) {
+      g.status = CT_FEATURE_LOST;
+      g.reason = CT_LOST_RESIDUAL;
+    } else if (!klt->back_status[k]
+        || cv::norm (klt->back_pts[k] - klt->prev_pts[k]) > p.fb_threshold) {
+      g.status = CT_FEATURE_LOST;
+      g.reason = CT_LOST_FB_ERROR;
+    } else {
+      g.status = CT_FEATURE_TRACKED;
+      g.dx = q.x - f.x;
+      g.dy = q.y - f.y;
+      g.x = q.x;
+      g.y = q.y;
+    }
+    if (g.status != CT_FEATURE_TRACKED)
+      g.dx = g.dy = 0.0f;
+    klt->out.push_back (g);
+    k++;
+  }
+}
+
+/* Marks where new corners may appear: the regions (or the whole frame), less
+ * a disc of min_distance around every live feature. */
+static void
+build_mask (ct_klt *klt, const ct_box *regions, int n_regions,
+    std::vector<cv::Rect> &rois)
+{
+  cv::Rect frame (0, 0, klt->width, klt->height);
+  rois.clear ();
+  if (regions == NULL) {
+    rois.push_back (frame);
+  } else {
+    for (int i = 0; i < n_regions; i++) {
+      const ct_box &b = regions[i];
+      if (!(std::isfinite (b.x) && std::isfinite (b.y) && std::isfinite (b.w)
+              && std::isfinite (b.h)))
+        continue;
+      int x0 = (int) std::floor (b.x), y0 = (int) std::floor (b.y);
+      int x1 = (int) std::ceil (b.x + b.w), y1 = (int) std::ceil (b.y + b.h);
+      cv::Rect r = cv::Rect (x0, y0, x1 - x0, y1 - y0) & frame;
+      if (r.area () > 0)
+        rois.push_back (r);
+    }
+  }
+  klt->mask.create (klt->height, klt->width, CV_8UC1);
+  klt->mask.setTo (0);
+  for (const cv::Rect &r : rois)
+    klt->mask (r).setTo (255);
+  int radius = (int) std::ceil (klt->params.min_distance);
+  if (radius > 0)
+    for (const ct_klt_feature &f : klt->out)
+      if (f.status == CT_FEATURE_TRACKED)
+        cv::circle (klt->mask, cv::Point ((int) std::lround (f.x),
+                (int) std::lround (f.y)), radius, cv::Scalar (0), -1);
+}
+
+static void
+detect (ct_klt *klt, const cv::Mat &img, const ct_box *regions, int n_regions)
+{
+  const ct_klt_params &p = klt->params;
+  int alive = 0;
+  for (const ct_klt_feature &f : klt->out)
+    alive += f.status == CT_FEATURE_TRACKED;
+  int budget = p.max_features - alive;
+  if (budget <= 0)
+    return;
+
+  std::vector<cv::Rect> rois;
+  build_mask (klt, regions, n_regions, rois);
+  for (size_t r = 0; r < rois.size () && budget > 0; r++) {
+    /* Share what is left among the regions still to search. */
+    int want = (int) ((budget + (rois.size () - r) - 1) / (rois.size () - r));
+    const cv::Rect &roi = rois[r];
+    if (roi.width < 3 || roi.height < 3)
+      continue;
+    cv::goodFeaturesToTrack (img (roi), klt->corners, want, p.quality_level,
+        p.min_distance, klt->mask (roi), 3, false, 0.04);
+    int radius = (int) std::ceil (p.min_distance);
+    for (const cv::Point2f &c : klt->corners) {
+      ct_klt_feature f;
+      f.id = klt->next_id++;
+      f.x = c.x + (float) roi.x;
+      f.y = c.y + (float) roi.y;
+      f.dx = f.dy = 0.0f;
+      f.status = CT_FEATURE_NEW;
+      f.reason = CT_LOST_NONE;
+      klt->out.push_back (f);
+      budget--;
+      /* Keeps overlapping regions from detecting the same corner twice. */
+      if (radius > 0 && r + 1 < rois.size ())
+        cv::circle (klt->mask, cv::Point ((int) std::lround (f.x),
+                (int) std::lround (f.y)), radius, cv::Scalar (0), -1);
+    }
+  }
+}
+
+extern "C" ct_status
+ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
+    const ct_box *regions, int n_regions, ct_error *err)
+{
+  if (klt == NULL || frame == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "klt: NULL context or frame");
+  if (frame->data == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "klt: frame has no pixels");
+  if (frame->width < 8 || frame->height < 8)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: frame %dx%d is smaller than 8x8", frame->width, frame->height);
+  if (frame->stride < frame->width)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: stride %d is less than width %d", frame->stride, frame->width);
+  if (n_regions < 0 || (regions == NULL && n_regions != 0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: %d regions with a %s array", n_regions,
+        regions ? "non-NULL" : "NULL");
+  try {
+    if (frame->width != klt->width || frame->height != klt->height) {
+      forget (klt);
+      klt->width = frame->width;
+      klt->height = frame->height;
+    }
+    /* A view over the caller's pixels, not a copy; the pyramid's base level
+     * is OpenCV's own bordered copy, which must outlive the caller's frame
+     * because it is tracked from at the next call. */
+    cv::Mat img (frame->height, frame->width, CV_8UC1,
+        const_cast<uint8_t *> (frame->data), (size_t) frame->stride);
+    cv::buildOpticalFlowPyramid (img, klt->pyr_cur, klt->win,
+        klt->params.pyramid_levels, true);
+
+    klt->out.clear ();
+    if (klt->have_prev)
+      track (klt);
+    detect (klt, img, regions, n_regions);
+
+    std::swap (klt->feats, klt->out);
+    std::swap (klt->pyr_prev, klt->pyr_cur);
+    klt->have_prev = true;
+    return CT_OK;
+  } catch (const cv::Exception &e) {
+    forget (klt);
+    return ct_error_set (err, CT_ERR_INTERNAL, "klt: OpenCV: %s", e.what ());
+  } catch (const std::bad_alloc &) {
+    forget (klt);
+    return ct_error_set (err, CT_ERR_NOMEM, "klt: out of memory");
+  } catch (const std::exception &e) {
+    forget (klt);
+    return ct_error_set (err, CT_ERR_INTERNAL, "klt: %s", e.what ());
+  } catch (...) {
+    forget (klt);
+    return ct_error_set (err, CT_ERR_INTERNAL, "klt: unknown failure");
+  }
+}
+
+extern "C" const ct_klt_feature *
+ct_klt_features (const ct_klt *klt, int *n_features)
+{
+  if (klt == NULL) {
+    if (n_features != NULL)
+      *n_features = 0;
+    return NULL;
+  }
+  if (n_features != NULL)
+    *n_features = (int) klt->feats.size ();
+  return klt->feats.data ();
+}

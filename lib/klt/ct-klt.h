@@ -1,0 +1,91 @@
+/* cornertrack KLT: Shi-Tomasi corners tracked by pyramidal Lucas-Kanade.
+ *
+ * The only part of cornertrack that sees OpenCV; this header is plain C.
+ * One context follows one video stream: it keeps the previous frame's pyramid
+ * and features, so each ct_klt_process() call tracks from the frame before. */
+#ifndef CT_KLT_H
+#define CT_KLT_H
+
+#include <stdint.h>
+
+#include "ct-error.h"
+#include "ct-image.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  int max_features;       /* features kept at most, 1..100000; default 500 */
+  double quality_level;   /* Shi-Tomasi: fraction of the strongest corner's
+                           * eigenvalue a new corner needs, (0, 1); 0.01 */
+  double min_distance;    /* px between features, >= 0; default 5 */
+  int window_size;        /* Lucas-Kanade window side, odd, 5..63; 15 */
+  int pyramid_levels;     /* levels above the base, 0..8; default 3 */
+  double fb_threshold;    /* forward-backward error in px above which a
+                           * feature is lost, > 0; default 1.0 */
+  double max_residual;    /* mean absolute intensity difference over the
+                           * window above which a feature is lost, > 0;
+                           * default 20 (of 255) */
+  int max_iterations;     /* Lucas-Kanade iterations per level, 1..100; 30 */
+  double epsilon;         /* Lucas-Kanade stop on update below this, px; 0.01 */
+  double min_eigen;       /* Lucas-Kanade minimum eigenvalue, scaled by
+                           * OpenCV by the window area, > 0; 1e-4 */
+} ct_klt_params;
+
+typedef enum {
+  CT_FEATURE_TRACKED,      /* followed from the previous frame */
+  CT_FEATURE_NEW,          /* detected in this frame; no motion yet */
+  CT_FEATURE_LOST,         /* could not be followed; see reason */
+  CT_FEATURE_OUT_OF_BOUNDS /* moved out of the image */
+} ct_feature_status;
+
+typedef enum {
+  CT_LOST_NONE,
+  CT_LOST_NOT_FOUND,  /* Lucas-Kanade did not converge */
+  CT_LOST_RESIDUAL,   /* converged with a large intensity residual */
+  CT_LOST_FB_ERROR    /* the backward track missed the start point */
+} ct_lost_reason;
+
+typedef struct {
+  uint32_t id;               /* stable while the feature lives; never reused */
+  float x, y;                /* position in this frame (lost: last known) */
+  float dx, dy;              /* motion since the previous frame (tracked) */
+  ct_feature_status status;
+  ct_lost_reason reason;
+} ct_klt_feature;
+
+typedef struct ct_klt ct_klt;
+
+/* Fills p with the defaults documented above. */
+void ct_klt_params_init (ct_klt_params *p);
+
+/* Checks every field; returns CT_ERR_INVALID naming the first bad one. */
+ct_status ct_klt_params_validate (const ct_klt_params *p, ct_error *err);
+
+/* Creates a context; *out is the caller's, freed with ct_klt_free(). */
+ct_status ct_klt_new (const ct_klt_params *p, ct_klt **out, ct_error *err);
+
+/* Frees the context; NULL is allowed. */
+void ct_klt_free (ct_klt *klt);
+
+/* Forgets the previous frame: the next frame only detects. */
+void ct_klt_reset (ct_klt *klt);
+
+/* Tracks the previous frame's live features into frame, then tops up with new
+ * corners at least min_distance from the live ones. When regions is not NULL,
+ * new corners are searched only inside those n_regions boxes (clipped to the
+ * frame), so detection cost follows the targets; n_regions may then be 0.
+ * frame is borrowed for the call only. A change of frame size resets. */
+ct_status ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
+    const ct_box *regions, int n_regions, ct_error *err);
+
+/* This frame's features, sorted by id: the live ones (tracked, new) and those
+ * that became lost or out of bounds in this frame, reported once. The array
+ * belongs to klt and stays valid until the next process or reset call. */
+const ct_klt_feature *ct_klt_features (const ct_klt *klt, int *n_features);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

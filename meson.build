@@ -1,0 +1,68 @@
+project('cornertrack', 'c', 'cpp',
+  version : '0.1.0',
+  license : 'LGPL-2.1-or-later',
+  meson_version : '>= 1.0.0',
+  default_options : [
+    'warning_level=2',
+    'c_std=c11',
+    'cpp_std=c++17',
+    'buildtype=debugoptimized',
+  ])
+
+cc = meson.get_compiler('c')
+cxx = meson.get_compiler('cpp')
+add_project_arguments(cc.get_supported_arguments(['-Wshadow', '-Wstrict-prototypes',
+    '-Wmissing-prototypes', '-Wno-unused-parameter']), language : 'c')
+add_project_arguments('-D_GNU_SOURCE', language : 'c')
+
+libm = cc.find_library('m', required : false)
+glib_dep = dependency('glib-2.0', version : '>= 2.74')
+gst_req = '>= 1.22'
+
+# Debian ships opencv4.pc only with the libopencv-dev metapackage, which pulls
+# in twenty modules we do not use; the three we need are found directly.
+opencv_dep = dependency('opencv4', version : '>= 4.6', required : false)
+if not opencv_dep.found()
+  opencv_inc = '/usr/include/opencv4'
+  if not cxx.has_header('opencv2/video/tracking.hpp', args : ['-I' + opencv_inc])
+    error('OpenCV 4 headers not found: install libopencv-video-dev')
+  endif
+  opencv_dep = declare_dependency(
+    compile_args : ['-I' + opencv_inc],
+    dependencies : [
+      cxx.find_library('opencv_core'),
+      cxx.find_library('opencv_imgproc'),
+      cxx.find_library('opencv_video'),
+    ])
+endif
+
+subdir('lib')
+
+gst_dep = dependency('gstreamer-1.0', version : gst_req, required : get_option('plugin'))
+gstbase_dep = dependency('gstreamer-base-1.0', version : gst_req, required : get_option('plugin'))
+gstvideo_dep = dependency('gstreamer-video-1.0', version : gst_req, required : get_option('plugin'))
+build_plugin = gst_dep.found() and gstbase_dep.found() and gstvideo_dep.found()
+if build_plugin
+  subdir('plugin')
+endif
+
+check_dep = dependency('check', required : get_option('tests'))
+if check_dep.found()
+  subdir('tests')
+endif
+
+if get_option('examples').allowed() and build_plugin
+  subdir('examples')
+endif
+
+add_test_setup('asan',
+  env : ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
+    'UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1',
+    'CK_FORK=no', 'CK_DEFAULT_TIMEOUT=600'],
+  timeout_multiplier : 4)
+add_test_setup('valgrind',
+  exe_wrapper : ['valgrind', '--error-exitcode=1', '--leak-check=full',
+    '--errors-for-leak-kinds=definite', '--num-callers=30',
+    '--suppressions=' + meson.project_source_root() / 'tests' / 'valgrind.supp'],
+  env : ['CK_FORK=no', 'CK_DEFAULT_TIMEOUT=1200', 'G_SLICE=always-malloc'],
+  timeout_multiplier : 20)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs, only when missing, the Debian packages that cornertrack's build,
+# tests and demo use, then configures and builds build/. Safe to run again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  # build
+  gcc g++ meson ninja-build pkg-config libglib2.0-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-video-dev
+  libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
+  # tests (Check; gst-check comes with libgstreamer1.0-dev) and the
+  # valgrind test setup
+  check valgrind
+  # elements the tests, demo and examples put in pipelines: videotestsrc,
+  # videoconvert, appsink (base), avidemux, jpegenc, avimux (good), the
+  # MS-MPEG4 decoder and encoder of the demo clip (libav), gst-launch (tools)
+  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-libav
+  gstreamer1.0-tools
+  # the Python example, through GObject introspection
+  python3-gi gir1.2-gstreamer-1.0 gir1.2-gst-plugins-base-1.0
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' \
+    || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}"
+fi
+
+# CI builds with warnings as errors; a user's newer compiler need not.
+werror=false
+[ "${CI:-}" = "true" ] && werror=true
+if [ -f build/build.ninja ]; then
+  meson configure build -Dwerror=$werror >/dev/null
+else
+  meson setup build -Dwerror=$werror
+fi
+meson compile -C build

@@ -1,0 +1,18 @@
+/* The main() every Check test program shares. */
+#ifndef CT_CHECK_H
+#define CT_CHECK_H
+
+#include <check.h>
+
+#define CT_CHECK_MAIN(make_suite)                                   \
+  int                                                               \
+  main (void)                                                       \
+  {                                                                 \
+    SRunner *sr = srunner_create (make_suite ());                   \
+    srunner_run_all (sr, CK_NORMAL);                                \
+    int failed = srunner_ntests_failed (sr);                        \
+    srunner_free (sr);                                              \
+    return failed == 0 ? 0 : 1;                                     \
+  }
+
+#endif

@@ -1,0 +1,45 @@
+/* A seeded synthetic scene with known truth, shared by tests and benchmarks:
+ * textured objects on a textured background, moving, scaling, rotating,
+ * crossing, under camera shake. The texture is smooth value noise evaluated
+ * at real coordinates, so a sub-pixel motion is rendered exactly. */
+#ifndef CT_TEST_SCENE_H
+#define CT_TEST_SCENE_H
+
+#include <stdint.h>
+
+#include "cornertrack.h"
+
+typedef struct {
+  float x0, y0;        /* centre at frame 0 */
+  float vx, vy;        /* px per frame */
+  float w, h;          /* size at scale 1 */
+  float scale_rate;    /* scale multiplies by this every frame (1: none) */
+  float rot_rate;      /* radians per frame */
+  uint32_t texture;    /* seed of the object's own texture */
+} scene_object;
+
+typedef struct scene scene;
+
+scene *scene_new (int width, int height, uint64_t seed);
+void scene_free (scene *s);
+/* Objects are drawn in the order added, later ones in front; returns index. */
+int scene_add_object (scene *s, const scene_object *o);
+/* Global jitter of the whole image, uniform in [-amplitude, amplitude] px a
+ * frame and axis, drawn from the scene's seed. */
+void scene_set_shake (scene *s, float amplitude);
+/* Renders frame f into the scene's RGB and gray buffers. */
+void scene_render (scene *s, int f);
+/* The axis-aligned truth box of object i at frame f (shake included). */
+ct_box scene_truth (const scene *s, int i, int f);
+ct_frame scene_frame (const scene *s);
+ct_gray_view scene_gray (const scene *s);
+
+/* Smooth noise in [0, 1) at real coordinates (u, v), for the KLT tests. */
+float scene_noise (uint32_t seed, float u, float v, float cell);
+
+/* Box geometry for the assertions. */
+float box_iou (ct_box a, ct_box b);
+float box_centre_error (ct_box a, ct_box b);
+int ct_box_inside_any (const ct_box *boxes, int n, float x, float y);
+
+#endif
