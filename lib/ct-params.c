@@ -9,16 +9,16 @@ ct_params_init (ct_params *p)
 {
   p->n_corners = 8;
   p->n_particles = 160;
-  p->alpha = 0.5;
+  p->alpha = 0.2;
   p->sigma = 1.0;
   p->tra = 5;
   p->patch_radius = 6.0;
   p->shape_scale = 1.0;
   p->reassoc_radius = 8.0;
-  p->reassoc_motion = 1.5;
+  p->reassoc_motion = 0.75;
   p->resample_threshold = 2.0;
-  p->window_margin = 3.0;
-  p->proposal_correction = 1;
+  p->window_margin = 4.0;
+  p->proposal_correction = 0;
   p->estimate = CT_ESTIMATE_MMSE;
   p->max_targets = 64;
   p->lost_fraction = 0.25;

@@ -26,7 +26,10 @@ typedef struct {
   /* Particles per target: 160 as in sec. 5. 1..4096. */
   int n_particles;
   /* Shape weight of eq. 10; beta = 1 - alpha weighs colour. The paper leaves
-   * it open; 0.5 gives both cues equal say. [0, 1]. */
+   * it open; 0.2, because the shape cue counts any observed corner, the
+   * occluder's too: on the synthetic crossing the object behind keeps 2 px
+   * mean error at 0.2 and drifts to 4-5 px at 0.5 (docs/parameters.md).
+   * [0, 1]. */
   double alpha;
   /* Standard deviation sigma_k(i) of the proposal of eq. 5, px. Open in the
    * paper; 1.0 px is about a KLT window's localisation error. (0, 50]. */
@@ -44,8 +47,13 @@ typedef struct {
   /* Re-association search radius, in units of sigma (sec. 4.1: "an area
    * proportional to sigma"). Open in the paper; 8 sigma. (0, 100]. */
   double reassoc_radius;
-  /* Largest difference, px per frame, between a candidate feature's motion and
-   * the target's for re-association ("similar motion"). (0, 100]. */
+  /* Largest difference, px per frame, between a feature's motion and the
+   * target's median motion for the two to count as similar: a candidate for
+   * re-association must be within it, and a followed feature outside it is
+   * treated as a KLT failure (a distractor, such as a window half covered by
+   * an occluder). 0.75 px: above the 0.5 px a 90-degree turn in 100 frames
+   * gives a corner 30 px from the centre, below the slowing of a half
+   * covered window. (0, 100]. */
   double reassoc_motion;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
@@ -56,8 +64,11 @@ typedef struct {
    * added to the largest KLT displacement (sec. 4.2): without it a still
    * target has a window of zero size. [0, 100]. */
   double window_margin;
-  /* 1 divides each weight by the proposal density q (eq. 1, the paper's);
-   * 0 leaves it out. See docs/parameters.md for the measured effect. */
+  /* 1 divides each weight by the proposal density q as eq. 1 writes; 0, the
+   * default, leaves it out. With 8 corners q spans several orders of
+   * magnitude across 160 particles and the division hands the weight to the
+   * most scattered particle: measured on the synthetic scenes it multiplies
+   * the centre error by 2 to 7 (docs/parameters.md, test-scenes). */
   int proposal_correction;
   ct_estimate estimate;
 

@@ -180,9 +180,8 @@ typedef struct {
   ct_corner_proposal *prop;
   float *ref;        /* n_corners * 512: H*_{k-1}, colour reference */
   bool *visible;     /* n_corners scratch */
-  /* The box as the corners' centroid and spread (per axis) predict it:
-   * centre = centroid + off * spread, size = size * spread. */
-  float off_x, off_y, size_x, size_y, spread0_x, spread0_y;
+  ct_pt *prev;       /* n_corners: x*_{k-1}, for the box update */
+  float box_vx, box_vy; /* the box's last measured motion, px per frame */
   float confidence;
   ct_track_state state;
   int age, since_confident, lost_streak;
@@ -238,7 +237,15 @@ void ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
 void ct_target_step (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
 
-/* The box that the estimated corners predict. */
-ct_box ct_target_box_from_corners (const ct_target *tg, const ct_pt *c, int n);
+/* Moves a box with its corners: the median displacement and the median ratio
+ * of pairwise distances of the corners marked in use (three at least for a
+ * scale change; none moves the box by the median of all). Robust to a
+ * minority of corners that drift, as occluded or distracted ones do. */
+ct_box ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
+    const bool *use, int n);
+
+/* Fewer corners than this followed by KLT and the box coasts on its own last
+ * velocity instead (an AR(2) on the box, as eq. 5 does for one corner). */
+#define CT_BOX_MIN_FOLLOWED 3
 
 #endif

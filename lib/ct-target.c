@@ -19,13 +19,14 @@ ct_target_alloc (ct_target *tg, const ct_params *p)
   tg->logq = calloc (np, sizeof *tg->logq);
   tg->index = calloc (np > n ? np : n, sizeof *tg->index);
   tg->est = calloc (n, sizeof *tg->est);
+  tg->prev = calloc (n, sizeof *tg->prev);
   tg->pub = calloc (n, sizeof *tg->pub);
   tg->cs = calloc (n, sizeof *tg->cs);
   tg->prop = calloc (n, sizeof *tg->prop);
   tg->ref = calloc (n * CT_HIST_BINS, sizeof *tg->ref);
   tg->visible = calloc (n, sizeof *tg->visible);
   return tg->particles && tg->spare && tg->logw && tg->w && tg->logq
-      && tg->index && tg->est && tg->pub && tg->cs && tg->prop && tg->ref
+      && tg->index && tg->est && tg->prev && tg->pub && tg->cs && tg->prop && tg->ref
       && tg->visible;
 }
 
@@ -39,6 +40,7 @@ ct_target_release (ct_target *tg)
   free (tg->logq);
   free (tg->index);
   free (tg->est);
+  free (tg->prev);
   free (tg->pub);
   free (tg->cs);
   free (tg->prop);
@@ -99,44 +101,43 @@ is_taken (const ct_target *tg, int n, const ct_step_ctx *ctx, uint32_t id)
   return false;
 }
 
-static void
-mean_and_spread (const ct_pt *c, int n, float *cx, float *cy, float *sx,
-    float *sy)
-{
-  double mx = 0, my = 0, vx = 0, vy = 0;
-  for (int i = 0; i < n; i++) {
-    mx += c[i].x;
-    my += c[i].y;
-  }
-  mx /= n;
-  my /= n;
-  for (int i = 0; i < n; i++) {
-    vx += (c[i].x - mx) * (c[i].x - mx);
-    vy += (c[i].y - my) * (c[i].y - my);
-  }
-  *cx = (float) mx;
-  *cy = (float) my;
-  *sx = (float) sqrt (vx / n);
-  *sy = (float) sqrt (vy / n);
-}
-
 ct_box
-ct_target_box_from_corners (const ct_target *tg, const ct_pt *c, int n)
+ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
+    const bool *use, int n)
 {
-  float cx, cy, sx, sy;
-  mean_and_spread (c, n, &cx, &cy, &sx, &sy);
-  /* A spread that collapses (corners bunched on one feature) would shrink the
-   * box to nothing; a quarter of the initial spread is the floor. */
-  if (sx < 0.25f * tg->spread0_x)
-    sx = 0.25f * tg->spread0_x;
-  if (sy < 0.25f * tg->spread0_y)
-    sy = 0.25f * tg->spread0_y;
-  ct_box b;
-  b.w = tg->size_x * sx;
-  b.h = tg->size_y * sy;
-  b.x = cx + tg->off_x * sx - b.w / 2;
-  b.y = cy + tg->off_y * sy - b.h / 2;
-  return b;
+  float ratio[32 * 31 / 2], dx[32], dy[32];
+  int r = 0, k = 0;
+  bool any = false;
+  for (int i = 0; i < n; i++) {
+    any |= use[i];
+    for (int j = 0; use[i] && j < i; j++) {
+      if (!use[j])
+        continue;
+      float d0 = hypotf (prev[i].x - prev[j].x, prev[i].y - prev[j].y);
+      float d1 = hypotf (cur[i].x - cur[j].x, cur[i].y - cur[j].y);
+      if (d0 > 2.0f)
+        ratio[r++] = d1 / d0;
+    }
+  }
+  /* Three corners (three pairs) at least, so that one distracted corner
+   * cannot set the scale. */
+  float scale = r >= 3 ? ct_median (ratio, r) : 1.0f;
+  /* Scaling about the box centre c, a corner at p moves to
+   * c + t + scale (p - c): each corner implies a translation t; the median
+   * of those is the centre's motion. */
+  float cx = box.x + box.w / 2, cy = box.y + box.h / 2;
+  for (int i = 0; i < n; i++) {
+    if (any && !use[i])
+      continue;
+    dx[k] = cur[i].x - cx - scale * (prev[i].x - cx);
+    dy[k++] = cur[i].y - cy - scale * (prev[i].y - cy);
+  }
+  ct_box out;
+  out.w = box.w * scale;
+  out.h = box.h * scale;
+  out.x = cx + ct_median (dx, k) - out.w / 2;
+  out.y = cy + ct_median (dy, k) - out.h / 2;
+  return out;
 }
 
 static void
@@ -157,12 +158,14 @@ fill_bins_around (const ct_observation *obs, const ct_pt *pts, size_t n_pts,
       (int) ceilf (y1 + h) + 2);
 }
 
-/* The colour reference H*_k: each corner's patch histogram at the estimate. */
+/* The colour reference H*_k: each corner's patch histogram at the estimate.
+ * An occluded corner keeps its last one: its patch shows the occluder. */
 static void
 update_reference (ct_target *tg, const ct_observation *obs, int n, float h)
 {
   for (int i = 0; i < n; i++)
-    ct_patch_histogram (obs->map, tg->est[i].x, tg->est[i].y, h,
+    if (tg->phase != CT_TARGET_ACTIVE || tg->cs[i].mode != CT_MODE_OCCLUDED)
+      ct_patch_histogram (obs->map, tg->est[i].x, tg->est[i].y, h,
         tg->ref + (size_t) i * CT_HIST_BINS);
 }
 
@@ -230,17 +233,8 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   fill_bins_around (obs, tg->est, (size_t) n, h);
   update_reference (tg, obs, n, h);
 
-  float cx, cy, sx, sy;
-  mean_and_spread (tg->est, n, &cx, &cy, &sx, &sy);
-  sx = fmaxf (sx, fmaxf (1.0f, 0.1f * box.w));
-  sy = fmaxf (sy, fmaxf (1.0f, 0.1f * box.h));
-  tg->spread0_x = sx;
-  tg->spread0_y = sy;
-  tg->off_x = (box.x + box.w / 2 - cx) / sx;
-  tg->off_y = (box.y + box.h / 2 - cy) / sy;
-  tg->size_x = box.w / sx;
-  tg->size_y = box.h / sy;
   tg->box = box;
+  tg->box_vx = tg->box_vy = 0.0f;
 
   int anchored = 0;
   for (int i = 0; i < n; i++) {
@@ -285,13 +279,18 @@ find_similar (const ct_target *tg, int n, const ct_observation *obs,
  * the other corners, so that the state keeps covering the object. */
 static const ct_klt_feature *
 find_in_box (const ct_target *tg, int n, int self, const ct_observation *obs,
-    const ct_step_ctx *ctx)
+    const ct_step_ctx *ctx, float mvx, float mvy)
 {
-  double best = -1.0;
+  double best = -1.0, tol2 = ctx->p->reassoc_motion * ctx->p->reassoc_motion;
   const ct_klt_feature *pick = NULL;
   for (int j = 0; j < obs->n_feats; j++) {
     const ct_klt_feature *f = &obs->feats[j];
     if (!is_live (f) || !ct_box_contains (&tg->box, f->x, f->y))
+      continue;
+    /* A tracked feature that moves unlike the target belongs to something
+     * else in the box; a new one has no motion yet and may serve. */
+    double ex = f->dx - mvx, ey = f->dy - mvy;
+    if (f->status == CT_FEATURE_TRACKED && ex * ex + ey * ey > tol2)
       continue;
     if (ct_in_occlusion (ctx, f->x, f->y) || is_taken (tg, n, ctx, f->id))
       continue;
@@ -345,14 +344,11 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
   float var = (float) (p->sigma * p->sigma);
 
   /* The target's motion: the median KLT motion of its followed corners, or
-   * the mean of their last motions when none is followed. */
+   * the box's last motion when none is followed. */
   float mdx[32], mdy[32];
   int followed = 0;
-  double lvx = 0, lvy = 0;
   for (int i = 0; i < n; i++) {
     const ct_corner_state *cs = &tg->cs[i];
-    lvx += cs->vx;
-    lvy += cs->vy;
     const ct_klt_feature *f = cs->feature ? ct_find_feature (obs, cs->feature)
         : NULL;
     if (f && f->status == CT_FEATURE_TRACKED
@@ -362,9 +358,14 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
       followed++;
     }
   }
-  double mvx = followed > 0 ? ct_median (mdx, followed) : lvx / n;
-  double mvy = followed > 0 ? ct_median (mdy, followed) : lvy / n;
+  double mvx = followed > 0 ? ct_median (mdx, followed) : tg->box_vx;
+  double mvy = followed > 0 ? ct_median (mdy, followed) : tg->box_vy;
   double tol2 = p->reassoc_motion * p->reassoc_motion;
+  /* A target whose box centre has left the image re-associates nothing: the
+   * features left in its box belong to the background it left. */
+  float bcx = tg->box.x + tg->box.w / 2, bcy = tg->box.y + tg->box.h / 2;
+  bool off_frame = bcx < 0 || bcy < 0 || bcx >= obs->width
+      || bcy >= obs->height;
 
   for (int i = 0; i < n; i++) {
     ct_corner_state *cs = &tg->cs[i];
@@ -398,12 +399,12 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
     cs->feature = 0;
     cs->lost_frames++;
     const ct_klt_feature *s = NULL;
-    if (cs->lost_frames >= p->tra) {
+    if (cs->lost_frames >= p->tra && !off_frame) {
       ct_pt predicted = { tg->est[i].x + (float) mvx,
         tg->est[i].y + (float) mvy };
       s = find_similar (tg, n, obs, ctx, predicted, (float) mvx, (float) mvy);
       if (s == NULL && cs->lost_frames >= 2 * p->tra)
-        s = find_in_box (tg, n, i, obs, ctx);
+        s = find_in_box (tg, n, i, obs, ctx, (float) mvx, (float) mvy);
     }
     if (s != NULL) {
       cs->feature = s->id;
@@ -564,6 +565,7 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   int n = p->n_corners, np = p->n_particles;
   float h = (float) p->patch_radius;
 
+  memcpy (tg->prev, tg->est, (size_t) n * sizeof *tg->prev);
   ct_target_choose_proposals (tg, obs, ctx);
 
   /* The prior's window (sec. 4.2): the largest displacement any corner's
@@ -606,6 +608,19 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
       ctx->hist, &n_vis);
   update_reference (tg, obs, n, h);
 
-  tg->box = ct_target_box_from_corners (tg, tg->est, n);
+  /* The box follows the corners that KLT followed this frame; the others
+   * are extrapolated (AR), jumped (re-associated) or hidden. */
+  int followed = 0;
+  for (int i = 0; i < n; i++)
+    followed += tg->visible[i] = tg->cs[i].mode == CT_MODE_KLT;
+  if (followed >= CT_BOX_MIN_FOLLOWED) {
+    ct_box b = ct_box_follow (tg->box, tg->prev, tg->est, tg->visible, n);
+    tg->box_vx = (b.x + b.w / 2) - (tg->box.x + tg->box.w / 2);
+    tg->box_vy = (b.y + b.h / 2) - (tg->box.y + tg->box.h / 2);
+    tg->box = b;
+  } else {
+    tg->box.x += tg->box_vx;
+    tg->box.y += tg->box_vy;
+  }
   update_state (tg, obs, ctx, colour);
 }

@@ -24,10 +24,19 @@ ct_sources = files(
 
 ct_inc = include_directories('.', 'klt')
 
-libcornertrack = library('cornertrack', ct_sources,
+# The tests reach the internals through this static build of the same code;
+# the shared library exports only the public API (cornertrack.map).
+ct_core = static_library('cornertrack-core', ct_sources,
   include_directories : ct_inc,
   dependencies : [opencv_dep, libm],
-  gnu_symbol_visibility : 'default',
+  pic : true)
+
+ct_map = meson.current_source_dir() / 'cornertrack.map'
+libcornertrack = library('cornertrack',
+  link_whole : ct_core,
+  link_args : ['-Wl,--version-script=' + ct_map],
+  link_depends : 'cornertrack.map',
+  dependencies : [opencv_dep, libm],
   version : meson.project_version(),
   install : true)
 
@@ -44,3 +53,8 @@ pkg.generate(libcornertrack,
   name : 'cornertrack',
   description : 'Corner-based particle filter multi-target tracker',
   subdirs : 'cornertrack')
+
+cornertrack_internal_dep = declare_dependency(
+  link_with : ct_core,
+  include_directories : ct_inc,
+  dependencies : [opencv_dep, libm])

@@ -3,11 +3,13 @@
 #define CT_CHECK_H
 
 #include <check.h>
+#include <stdio.h>
 
 #define CT_CHECK_MAIN(make_suite)                                   \
   int                                                               \
   main (void)                                                       \
   {                                                                 \
+    setvbuf (stdout, NULL, _IONBF, 0);                              \
     SRunner *sr = srunner_create (make_suite ());                   \
     srunner_run_all (sr, CK_NORMAL);                                \
     int failed = srunner_ntests_failed (sr);                        \

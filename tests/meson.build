@@ -1,11 +1,14 @@
 scene_lib = static_library('ctscene', 'scene.c',
-  dependencies : [cornertrack_dep, libm])
+  dependencies : [cornertrack_internal_dep, libm])
 scene_dep = declare_dependency(link_with : scene_lib,
   include_directories : include_directories('.'),
-  dependencies : [cornertrack_dep])
+  dependencies : [cornertrack_internal_dep])
 
 lib_tests = {
   'klt' : ['test-klt.c'],
+  'math' : ['test-math.c'],
+  'proposal' : ['test-proposal.c'],
+  'scenes' : ['test-scenes.c'],
 }
 
 foreach name, srcs : lib_tests

@@ -2,6 +2,7 @@
 
 #include <math.h>
 #include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -217,5 +218,88 @@ ct_box_inside_any (const ct_box *boxes, int n, float x, float y)
     if (x >= boxes[i].x && y >= boxes[i].y && x <= boxes[i].x + boxes[i].w
         && y <= boxes[i].y + boxes[i].h)
       return 1;
+  return 0;
+}
+
+int
+scene_n_objects (const scene *s)
+{
+  return s->n_obj;
+}
+
+int
+scene_run (scene *s, const ct_params *p, uint64_t seed, int n_frames,
+    scene_result *out, double *klt_ms, double *filter_ms)
+{
+  ct_rng rng;
+  ct_rng_seed (&rng, seed);
+  ct_tracker *t = NULL;
+  ct_error err;
+  if (ct_tracker_new (p, &rng, &t, &err) != CT_OK) {
+    fprintf (stderr, "scene_run: %s\n", err.message);
+    return -1;
+  }
+  double sum_klt = 0, sum_filter = 0;
+  double sums[MAX_OBJECTS] = { 0 };
+  for (int i = 0; i < s->n_obj; i++) {
+    ct_box b = scene_truth (s, i, 0);
+    memset (&out[i], 0, sizeof out[i]);
+    out[i].dropped_at = out[i].first_lost = -1;
+    if (ct_tracker_add_target (t, &b, 0, &out[i].id, &err) != CT_OK) {
+      fprintf (stderr, "scene_run: %s\n", err.message);
+      ct_tracker_free (t);
+      return -1;
+    }
+  }
+  for (int f = 0; f < n_frames; f++) {
+    scene_render (s, f);
+    ct_frame fr = scene_frame (s);
+    ct_gray_view g = scene_gray (s);
+    if (ct_tracker_process (t, &fr, &g, &err) != CT_OK) {
+      fprintf (stderr, "scene_run: frame %d: %s\n", f, err.message);
+      ct_tracker_free (t);
+      return -1;
+    }
+    ct_timing tm = ct_tracker_get_timing (t);
+    sum_klt += tm.klt_ms;
+    sum_filter += tm.filter_ms;
+    int n_tracks, n_dropped;
+    const ct_track *tr = ct_tracker_get_tracks (t, &n_tracks);
+    const uint32_t *dropped = ct_tracker_get_dropped (t, &n_dropped);
+    for (int i = 0; i < s->n_obj; i++) {
+      ct_box truth = scene_truth (s, i, f);
+      float nearest = INFINITY;
+      uint32_t nearest_id = 0;
+      for (int k = 0; k < n_tracks; k++) {
+        float e = box_centre_error (tr[k].box, truth);
+        if (e < nearest) {
+          nearest = e;
+          nearest_id = tr[k].id;
+        }
+        if (tr[k].id != out[i].id)
+          continue;
+        out[i].frames_listed++;
+        sums[i] += e;
+        out[i].final_error = e;
+        out[i].final_iou = box_iou (tr[k].box, truth);
+        out[i].final_state = tr[k].state;
+        if (tr[k].state == CT_TRACK_LOST && out[i].first_lost < 0)
+          out[i].first_lost = f;
+      }
+      if (nearest_id != 0 && nearest_id != out[i].id && nearest < 20.0f)
+        out[i].id_switches++;
+      for (int k = 0; k < n_dropped; k++)
+        if (dropped[k] == out[i].id)
+          out[i].dropped_at = f;
+    }
+  }
+  for (int i = 0; i < s->n_obj; i++)
+    out[i].mean_error = out[i].frames_listed > 0
+        ? sums[i] / out[i].frames_listed : INFINITY;
+  if (klt_ms != NULL)
+    *klt_ms = sum_klt;
+  if (filter_ms != NULL)
+    *filter_ms = sum_filter;
+  ct_tracker_free (t);
   return 0;
 }

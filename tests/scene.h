@@ -37,6 +37,27 @@ ct_gray_view scene_gray (const scene *s);
 /* Smooth noise in [0, 1) at real coordinates (u, v), for the KLT tests. */
 float scene_noise (uint32_t seed, float u, float v, float cell);
 
+/* What scene_run measured for one object. */
+typedef struct {
+  uint32_t id;          /* the id the tracker gave it */
+  double mean_error;    /* centre error, px, over the frames it was listed */
+  float final_iou;      /* at the last frame it was listed */
+  float final_error;
+  int frames_listed;    /* frames with a track of this id */
+  int id_switches;      /* frames where the nearest track was another id */
+  ct_track_state final_state;
+  int dropped_at;       /* frame the tracker dropped it, or -1 */
+  int first_lost;       /* first frame reported lost, or -1 */
+} scene_result;
+
+/* Runs the tracker over frames [0, n_frames) of the scene, every object
+ * added with its truth box at frame 0, and measures each object. Returns the
+ * tracker's per-frame timings summed in *klt_ms and *filter_ms (may be NULL).
+ * Any tracker error fails with a message on stderr and returns -1. */
+int scene_run (scene *s, const ct_params *p, uint64_t seed, int n_frames,
+    scene_result *out, double *klt_ms, double *filter_ms);
+int scene_n_objects (const scene *s);
+
 /* Box geometry for the assertions. */
 float box_iou (ct_box a, ct_box b);
 float box_centre_error (ct_box a, ct_box b);

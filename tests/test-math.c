@@ -1,0 +1,475 @@
+/* The mathematics of each part, against values computed by hand. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ct-check.h"
+#include "ct-private.h"
+
+/* ---- RNG ---- */
+
+START_TEST (test_rng_reproducible)
+{
+  ct_rng a, b, c;
+  ct_rng_seed (&a, 42);
+  ct_rng_seed (&b, 42);
+  ct_rng_seed (&c, 43);
+  int differ = 0;
+  for (int i = 0; i < 1000; i++) {
+    uint64_t x = ct_rng_next (&a);
+    ck_assert_uint_eq (x, ct_rng_next (&b));
+    differ += x != ct_rng_next (&c);
+  }
+  ck_assert_int_ge (differ, 999);
+}
+END_TEST
+
+START_TEST (test_rng_moments)
+{
+  ct_rng r;
+  ct_rng_seed (&r, 7);
+  enum { N = 200000 };
+  double su = 0, sg = 0, sg2 = 0;
+  int counts[10] = { 0 };
+  for (int i = 0; i < N; i++) {
+    double u = ct_rng_uniform (&r);
+    ck_assert (u >= 0.0 && u < 1.0);
+    su += u;
+    double g = ct_rng_gaussian (&r);
+    sg += g;
+    sg2 += g * g;
+    uint32_t k = ct_rng_below (&r, 10);
+    ck_assert_uint_lt (k, 10);
+    counts[k]++;
+  }
+  ck_assert_double_eq_tol (su / N, 0.5, 0.005);
+  ck_assert_double_eq_tol (sg / N, 0.0, 0.01);
+  ck_assert_double_eq_tol (sg2 / N, 1.0, 0.015);
+  for (int k = 0; k < 10; k++)
+    ck_assert_int_lt (abs (counts[k] - N / 10), N / 100);
+}
+END_TEST
+
+/* ---- colour, eq. 3 and 9 ---- */
+
+static ct_binmap
+small_map (uint16_t *bins, int w, int h, uint16_t fill)
+{
+  for (int i = 0; i < w * h; i++)
+    bins[i] = fill;
+  ct_binmap m = { w, h, bins };
+  return m;
+}
+
+START_TEST (test_epanechnikov_profile)
+{
+  ck_assert_float_eq (ct_epanechnikov (0.0f), 1.0f);
+  ck_assert_float_eq (ct_epanechnikov (0.25f), 0.75f);
+  ck_assert_float_eq (ct_epanechnikov (1.0f), 0.0f);
+  ck_assert_float_eq (ct_epanechnikov (2.0f), 0.0f);
+}
+END_TEST
+
+START_TEST (test_patch_histogram_by_hand)
+{
+  /* h = 2 at (2, 2): the centre weighs 1, its 4 neighbours 3/4, the 4
+   * diagonals 1/2, the pixels at distance 2 nothing: 6 in all. */
+  uint16_t bins[25];
+  ct_binmap m = small_map (bins, 5, 5, 9);
+  bins[2 * 5 + 2] = 3;
+  static float hist[CT_HIST_BINS];
+  ct_patch_histogram (&m, 2.0f, 2.0f, 2.0f, hist);
+  ck_assert_float_eq_tol (hist[3], 1.0f / 6.0f, 1e-6f);
+  ck_assert_float_eq_tol (hist[9], 5.0f / 6.0f, 1e-6f);
+  static float ref[CT_HIST_BINS];
+  ref[3] = 0.5f;
+  ref[9] = 0.5f;
+  /* sqrt(1/12) + sqrt(5/12) */
+  ck_assert_double_eq_tol (ct_bhattacharyya (hist, ref), 0.934172, 1e-5);
+  ck_assert_double_eq_tol (ct_bhattacharyya (hist, hist), 1.0, 1e-6);
+}
+END_TEST
+
+START_TEST (test_patch_at_frame_edge)
+{
+  /* At the corner (0, 0) only a quarter of the patch exists: it is still
+   * normalised, and a patch wholly outside is empty. */
+  uint16_t bins[25];
+  ct_binmap m = small_map (bins, 5, 5, 1);
+  static float hist[CT_HIST_BINS];
+  ct_patch_histogram (&m, 0.0f, 0.0f, 2.0f, hist);
+  ck_assert_float_eq_tol (hist[1], 1.0f, 1e-6f);
+  ct_patch_histogram (&m, -10.0f, -10.0f, 2.0f, hist);
+  ck_assert_float_eq (hist[1], 0.0f);
+}
+END_TEST
+
+START_TEST (test_sparse_bhattacharyya_matches_dense)
+{
+  /* The sparse path the filter uses against the plain two-histogram sum, on
+   * random bin maps, positions and radii. */
+  enum { W = 40, H = 30 };
+  static uint16_t bins[W * H];
+  static float ref[CT_HIST_BINS], hist[CT_HIST_BINS];
+  static ct_hist_scratch scratch;
+  ct_rng r;
+  ct_rng_seed (&r, 3);
+  for (int trial = 0; trial < 200; trial++) {
+    for (int i = 0; i < W * H; i++)
+      bins[i] = (uint16_t) ct_rng_below (&r, 24);
+    ct_binmap m = { W, H, bins };
+    ct_patch_histogram (&m, (float) (ct_rng_uniform (&r) * W),
+        (float) (ct_rng_uniform (&r) * H), 5.0f, ref);
+    float cx = (float) (ct_rng_uniform (&r) * W - 3);
+    float cy = (float) (ct_rng_uniform (&r) * H - 3);
+    float h = (float) (1.0 + ct_rng_uniform (&r) * 8);
+    ct_patch_histogram (&m, cx, cy, h, hist);
+    double want = ct_bhattacharyya (hist, ref);
+    double got = ct_patch_bhattacharyya (&m, cx, cy, h, ref, &scratch);
+    ck_assert_double_eq_tol (got, want, 1e-5);
+  }
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    ck_assert_float_eq (scratch.dense[u], 0.0f);
+}
+END_TEST
+
+START_TEST (test_colour_likelihood_visible_only)
+{
+  uint16_t bins[100];
+  ct_binmap m = small_map (bins, 10, 10, 5);
+  static float refs[2 * CT_HIST_BINS];
+  refs[5] = 1.0f;                 /* corner 0: matches */
+  refs[CT_HIST_BINS + 7] = 1.0f;  /* corner 1: disjoint */
+  static ct_hist_scratch scratch;
+  ct_pt c[2] = { { 4, 4 }, { 5, 5 } };
+  bool both[2] = { true, true }, first[2] = { true, false };
+  int nv;
+  ck_assert_double_eq_tol (ct_colour_likelihood (&m, c, both, 2, 3.0f, refs,
+          &scratch, &nv), 0.5, 1e-6);
+  ck_assert_int_eq (nv, 2);
+  ck_assert_double_eq_tol (ct_colour_likelihood (&m, c, first, 2, 3.0f, refs,
+          &scratch, &nv), 1.0, 1e-6);
+  ck_assert_int_eq (nv, 1);
+}
+END_TEST
+
+/* ---- shape, eq. 6-8, and eq. 10 ---- */
+
+START_TEST (test_shape_by_hand)
+{
+  ct_pt z[2] = { { 10, 10 }, { 30, 11 } };
+  ct_pt x = { 10, 10 };
+  /* One observed corner on it, the other 20 px away. */
+  ck_assert_double_eq_tol (ct_shape_s (x, z, 2, 1.0), 1.0, 1e-9);
+  ct_pt y = { 30, 10 };
+  ck_assert_double_eq_tol (ct_shape_s (y, z, 2, 1.0), exp (-1.0), 1e-9);
+  /* The distance unit scales d. */
+  ck_assert_double_eq_tol (ct_shape_s (y, z, 2, 2.0), exp (-0.25), 1e-9);
+
+  ct_pt corners[2] = { x, y };
+  bool vis[2] = { true, true };
+  double v = (exp (-1.0) - 1.0) * (exp (-1.0) - 1.0);
+  ck_assert_double_eq_tol (ct_shape_likelihood (corners, vis, 2, z, 2, 1.0),
+      exp (-v), 1e-9);
+  /* Two observed corners on one state corner also cost: s = 2, V = 1. */
+  ct_pt zz[2] = { { 10, 10 }, { 10, 10 } };
+  bool one[2] = { true, false };
+  ck_assert_double_eq_tol (ct_shape_likelihood (corners, one, 2, zz, 2, 1.0),
+      exp (-1.0), 1e-9);
+  /* A hidden corner is left out: nothing visible costs nothing. */
+  bool none[2] = { false, false };
+  ck_assert_double_eq_tol (ct_shape_likelihood (corners, none, 2, z, 2, 1.0),
+      1.0, 1e-12);
+}
+END_TEST
+
+START_TEST (test_mixed_likelihood)
+{
+  ck_assert_double_eq_tol (ct_mixed_likelihood (0.3, 0.5, 0.9), 0.78, 1e-12);
+  ck_assert_double_eq_tol (ct_mixed_likelihood (1.0, 0.5, 0.9), 0.5, 1e-12);
+  ck_assert_double_eq_tol (ct_mixed_likelihood (0.0, 0.5, 0.9), 0.9, 1e-12);
+}
+END_TEST
+
+/* ---- initialisation by zones, sec. 4.3 ---- */
+
+START_TEST (test_zones_quadrants)
+{
+  /* A 4x4 grid in a square, 4 zones: one corner in each quadrant. */
+  ct_pt pts[16];
+  int idx[16], out_index[4];
+  for (int i = 0; i < 16; i++) {
+    pts[i].x = 5.0f + 10.0f * (i % 4);
+    pts[i].y = 5.0f + 10.0f * (i / 4);
+  }
+  ct_box box = { 0, 0, 40, 40 };
+  ct_rng r;
+  ct_rng_seed (&r, 1);
+  for (int trial = 0; trial < 20; trial++) {
+    ct_pt out[4];
+    ct_init_zones (pts, idx, 16, box, 4, &r, out, out_index);
+    int seen = 0;
+    for (int i = 0; i < 4; i++) {
+      ck_assert_int_ge (out_index[i], 0);
+      ck_assert_float_eq (out[i].x, pts[out_index[i]].x);
+      seen |= 1 << ((out[i].x > 20) + 2 * (out[i].y > 20));
+    }
+    ck_assert_int_eq (seen, 15);
+  }
+}
+END_TEST
+
+START_TEST (test_zones_equal_counts)
+{
+  /* Points bunched at the left: zones follow the points, not the area, so
+   * every zone still holds 64 / 8 = 8 of them and every pick is distinct. */
+  ct_pt pts[64];
+  int idx[64], out_index[8];
+  ct_rng r;
+  ct_rng_seed (&r, 5);
+  for (int i = 0; i < 64; i++) {
+    double u = ct_rng_uniform (&r);
+    pts[i].x = (float) (100.0 * u * u * u);
+    pts[i].y = (float) (50.0 * ct_rng_uniform (&r));
+  }
+  ct_box box = { 0, 0, 100, 50 };
+  ct_pt out[8];
+  ct_init_zones (pts, idx, 64, box, 8, &r, out, out_index);
+  for (int i = 0; i < 8; i++)
+    for (int j = i + 1; j < 8; j++)
+      ck_assert_int_ne (out_index[i], out_index[j]);
+  /* The picks come in zone order: the first four zones, left of the median
+   * in x, hold the 32 leftmost points. */
+  float xs[64];
+  for (int i = 0; i < 64; i++)
+    xs[i] = pts[i].x;
+  float median = ct_median (xs, 64);
+  for (int i = 0; i < 4; i++)
+    ck_assert_float_le (out[i].x, median);
+  for (int i = 4; i < 8; i++)
+    ck_assert_float_ge (out[i].x, median);
+}
+END_TEST
+
+START_TEST (test_zones_too_few_points)
+{
+  ct_pt pts[3] = { { 10, 10 }, { 50, 10 }, { 90, 40 } };
+  int idx[3], out_index[8];
+  ct_pt out[8];
+  ct_rng r;
+  ct_rng_seed (&r, 2);
+  ct_box box = { 0, 0, 100, 50 };
+  ct_init_zones (pts, idx, 3, box, 8, &r, out, out_index);
+  int chosen = 0;
+  for (int i = 0; i < 8; i++) {
+    if (out_index[i] >= 0) {
+      chosen++;
+      continue;
+    }
+    ck_assert (out[i].x > 0 && out[i].x < 100 && out[i].y > 0
+        && out[i].y < 50);
+  }
+  ck_assert_int_eq (chosen, 3);
+}
+END_TEST
+
+/* ---- weights, estimates, resampling: eq. 1-2, sec. 4.3 ---- */
+
+START_TEST (test_normalise)
+{
+  double logw[2] = { 0.0, log (3.0) }, w[2];
+  ck_assert (ct_normalise_weights (logw, w, 2));
+  ck_assert_double_eq_tol (w[0], 0.25, 1e-12);
+  ck_assert_double_eq_tol (w[1], 0.75, 1e-12);
+  /* Huge log weights do not overflow. */
+  double big[2] = { 1000.0, 1000.0 + log (3.0) };
+  ck_assert (ct_normalise_weights (big, w, 2));
+  ck_assert_double_eq_tol (w[1], 0.75, 1e-12);
+  double none[2] = { -INFINITY, -INFINITY };
+  ck_assert (!ct_normalise_weights (none, w, 2));
+  ck_assert_double_eq_tol (w[0], 0.5, 1e-12);
+}
+END_TEST
+
+START_TEST (test_estimates)
+{
+  ct_pt parts[2] = { { 0, 0 }, { 10, 0 } };
+  double w[2] = { 0.25, 0.75 };
+  ct_pt est;
+  ct_estimate_state (parts, w, 2, 1, CT_ESTIMATE_MMSE, &est);
+  ck_assert_float_eq_tol (est.x, 7.5f, 1e-6f);
+  ck_assert_double_eq_tol (ct_estimate_spread (parts, w, 2, 1, &est),
+      sqrt (0.25 * 56.25 + 0.75 * 6.25), 1e-6);
+  ct_estimate_state (parts, w, 2, 1, CT_ESTIMATE_MAP, &est);
+  ck_assert_float_eq (est.x, 10.0f);
+}
+END_TEST
+
+START_TEST (test_systematic_resample)
+{
+  double w[4] = { 0.5, 0.25, 0.25, 0.0 };
+  ct_rng r;
+  ct_rng_seed (&r, 11);
+  for (int trial = 0; trial < 50; trial++) {
+    int idx[4], counts[4] = { 0 };
+    ct_systematic_resample (w, 4, &r, idx);
+    for (int m = 0; m < 4; m++)
+      counts[idx[m]]++;
+    /* Systematic resampling gives every particle floor or ceil of N w. */
+    ck_assert_int_eq (counts[0], 2);
+    ck_assert_int_eq (counts[1], 1);
+    ck_assert_int_eq (counts[2], 1);
+    ck_assert_int_eq (counts[3], 0);
+  }
+}
+END_TEST
+
+/* ---- proposal, eq. 5, and the prior window of eq. 1 ---- */
+
+static void
+proposal_moments (ct_case kase, float mx, float my, float var, ct_pt prev,
+    float want_x, float want_y)
+{
+  ct_corner_proposal pr = { kase, mx, my, var };
+  ct_rng r;
+  ct_rng_seed (&r, 21);
+  enum { N = 40000 };
+  double sx = 0, sy = 0, sxx = 0;
+  for (int i = 0; i < N; i++) {
+    ct_pt out;
+    double lq = ct_proposal_draw (&pr, prev, &r, &out);
+    double dx = out.x - want_x, dy = out.y - want_y;
+    ck_assert_double_eq_tol (lq, ct_log_gauss2 (dx, dy, var), 1e-3);
+    sx += out.x;
+    sy += out.y;
+    sxx += dx * dx;
+  }
+  ck_assert_double_eq_tol (sx / N, want_x, 0.03);
+  ck_assert_double_eq_tol (sy / N, want_y, 0.03);
+  ck_assert_double_eq_tol (sxx / N, var, 0.05 * var);
+}
+
+START_TEST (test_proposal_branches)
+{
+  ct_pt prev = { 100, 50 };
+  proposal_moments (CT_CASE_KLT, 2.5f, -1.0f, 1.0f, prev, 102.5f, 49.0f);
+  proposal_moments (CT_CASE_AR2, 1.0f, 1.0f, 2.0f, prev, 101.0f, 51.0f);
+  /* Re-association is centred on the feature, not on the last state. */
+  proposal_moments (CT_CASE_FEATURE, 7.0f, 8.0f, 1.0f, prev, 7.0f, 8.0f);
+  ck_assert_double_eq_tol (ct_log_gauss2 (0, 0, 1.0), -log (2 * M_PI), 1e-12);
+  ck_assert_double_eq_tol (ct_log_gauss2 (1, 1, 2.0),
+      -0.5 - log (4 * M_PI), 1e-12);
+}
+END_TEST
+
+START_TEST (test_prior_window)
+{
+  ct_pt prev[2] = { { 0, 0 }, { 0, 0 } };
+  ct_pt cur[2] = { { 3, 4 }, { 100, 100 } };
+  ct_corner_proposal pr[2] = { { CT_CASE_KLT, 0, 0, 1 },
+    { CT_CASE_FEATURE, 100, 100, 1 } };
+  /* Corner 0 moved 5 px; corner 1 jumped to a feature and is not bound. */
+  ck_assert (ct_prior_inside (prev, cur, pr, 2, 5.0));
+  ck_assert (!ct_prior_inside (prev, cur, pr, 2, 4.9));
+  pr[1].kase = CT_CASE_AR2;
+  ck_assert (!ct_prior_inside (prev, cur, pr, 2, 5.0));
+}
+END_TEST
+
+/* ---- frames ---- */
+
+START_TEST (test_yuv_and_luma)
+{
+  int rgb[3];
+  ct_yuv_to_rgb (16, 128, 128, rgb);
+  ck_assert (rgb[0] == 0 && rgb[1] == 0 && rgb[2] == 0);
+  ct_yuv_to_rgb (235, 128, 128, rgb);
+  ck_assert (rgb[0] == 255 && rgb[1] == 255 && rgb[2] == 255);
+  /* BT.601 red: Y 82, U 90, V 240. */
+  ct_yuv_to_rgb (82, 90, 240, rgb);
+  ck_assert_int_ge (rgb[0], 253);
+  ck_assert_int_le (rgb[1], 2);
+  ck_assert_int_le (rgb[2], 2);
+
+  uint8_t px[8 * 8 * 3], gray[8 * 8];
+  for (int i = 0; i < 64; i++) {
+    px[3 * i] = 255;
+    px[3 * i + 1] = 0;
+    px[3 * i + 2] = 0;
+  }
+  ct_frame f = { CT_FORMAT_RGB, 8, 8, { px, NULL, NULL }, { 24, 0, 0 } };
+  ck_assert_int_eq (ct_frame_to_gray (&f, gray, 8, NULL), CT_OK);
+  ck_assert_int_eq (gray[0], 82);
+  f.format = CT_FORMAT_BGR;
+  ck_assert_int_eq (ct_frame_to_gray (&f, gray, 8, NULL), CT_OK);
+  ck_assert_int_eq (gray[0], 41); /* now pure blue */
+}
+END_TEST
+
+START_TEST (test_frame_validate)
+{
+  static uint8_t buf[64 * 64 * 4];
+  ct_error err;
+  ct_frame f = { CT_FORMAT_BGRX, 64, 64, { buf, NULL, NULL }, { 256, 0, 0 } };
+  ck_assert_int_eq (ct_frame_validate (&f, &err), CT_OK);
+  f.strides[0] = 200;
+  ck_assert_int_eq (ct_frame_validate (&f, &err), CT_ERR_INVALID);
+  f.strides[0] = 256;
+  f.width = 4;
+  ck_assert_int_eq (ct_frame_validate (&f, &err), CT_ERR_INVALID);
+  ct_frame i420 = { CT_FORMAT_I420, 64, 64, { buf, buf, NULL },
+    { 64, 32, 32 } };
+  ck_assert_int_eq (ct_frame_validate (&i420, &err), CT_ERR_INVALID);
+  i420.planes[2] = buf;
+  ck_assert_int_eq (ct_frame_validate (&i420, &err), CT_OK);
+  ct_frame nv12 = { CT_FORMAT_NV12, 64, 64, { buf, buf, NULL },
+    { 64, 32, 0 } };
+  ck_assert_int_eq (ct_frame_validate (&nv12, &err), CT_ERR_INVALID);
+  nv12.strides[1] = 64;
+  ck_assert_int_eq (ct_frame_validate (&nv12, &err), CT_OK);
+  ct_frame bad = f;
+  bad.format = (ct_format) 99;
+  ck_assert_int_eq (ct_frame_validate (&bad, &err), CT_ERR_INVALID);
+  ck_assert_int_eq (ct_frame_validate (NULL, &err), CT_ERR_INVALID);
+}
+END_TEST
+
+static Suite *
+math_suite (void)
+{
+  Suite *s = suite_create ("math");
+  TCase *rng = tcase_create ("rng");
+  tcase_add_test (rng, test_rng_reproducible);
+  tcase_add_test (rng, test_rng_moments);
+  suite_add_tcase (s, rng);
+  TCase *lik = tcase_create ("likelihood");
+  tcase_add_test (lik, test_epanechnikov_profile);
+  tcase_add_test (lik, test_patch_histogram_by_hand);
+  tcase_add_test (lik, test_patch_at_frame_edge);
+  tcase_add_test (lik, test_sparse_bhattacharyya_matches_dense);
+  tcase_add_test (lik, test_colour_likelihood_visible_only);
+  tcase_add_test (lik, test_shape_by_hand);
+  tcase_add_test (lik, test_mixed_likelihood);
+  suite_add_tcase (s, lik);
+  TCase *init = tcase_create ("init");
+  tcase_add_test (init, test_zones_quadrants);
+  tcase_add_test (init, test_zones_equal_counts);
+  tcase_add_test (init, test_zones_too_few_points);
+  suite_add_tcase (s, init);
+  TCase *est = tcase_create ("estimate");
+  tcase_add_test (est, test_normalise);
+  tcase_add_test (est, test_estimates);
+  tcase_add_test (est, test_systematic_resample);
+  suite_add_tcase (s, est);
+  TCase *prop = tcase_create ("proposal");
+  tcase_add_test (prop, test_proposal_branches);
+  tcase_add_test (prop, test_prior_window);
+  suite_add_tcase (s, prop);
+  TCase *frame = tcase_create ("frame");
+  tcase_add_test (frame, test_yuv_and_luma);
+  tcase_add_test (frame, test_frame_validate);
+  suite_add_tcase (s, frame);
+  return s;
+}
+
+CT_CHECK_MAIN (math_suite)

@@ -1,0 +1,244 @@
+/* The three branches of eq. 5 and their exact conditions, on hand-built
+ * observations. */
+#include <math.h>
+#include <string.h>
+
+#include "ct-check.h"
+#include "ct-private.h"
+
+#define N_CORNERS 4
+
+static ct_params params;
+static ct_target tg;
+static ct_rng rng;
+static ct_pt near_buf[64];
+static int near_idx[64], zone_idx[64];
+static ct_hist_scratch hist;
+static ct_box occluders[2];
+static uint32_t taken[8];
+static ct_step_ctx ctx;
+
+static void
+setup (void)
+{
+  ct_params_init (&params);
+  params.n_corners = N_CORNERS;
+  params.n_particles = 10;
+  params.sigma = 1.0;
+  params.tra = 3;
+  params.reassoc_radius = 8.0;
+  params.reassoc_motion = 1.5;
+  ck_assert (ct_target_alloc (&tg, &params));
+  ct_rng_seed (&rng, 1);
+  ct_step_ctx c = { &params, &rng, occluders, 0, taken, 0, near_buf, near_idx,
+    zone_idx, &hist };
+  ctx = c;
+  /* Four corners of a target moving right by 2 px a frame. */
+  for (int i = 0; i < N_CORNERS; i++) {
+    tg.est[i].x = 100.0f + 20.0f * (i % 2);
+    tg.est[i].y = 100.0f + 20.0f * (i / 2);
+    tg.cs[i].feature = 10 + i;
+    tg.cs[i].vx = 2.0f;
+    tg.cs[i].lost_frames = 0;
+  }
+  ct_box b = { 90, 90, 40, 40 };
+  tg.box = b;
+  tg.phase = CT_TARGET_ACTIVE;
+}
+
+static void
+teardown (void)
+{
+  ct_target_release (&tg);
+}
+
+static ct_klt_feature
+feat (uint32_t id, float x, float y, float dx, float dy, ct_feature_status s)
+{
+  ct_klt_feature f = { id, x, y, dx, dy, s, CT_LOST_NONE };
+  return f;
+}
+
+static ct_observation
+observe (const ct_klt_feature *f, int n)
+{
+  ct_observation obs = { f, n, NULL, NULL, 640, 480 };
+  return obs;
+}
+
+START_TEST (test_tracked_feature_uses_klt)
+{
+  ct_klt_feature f[4];
+  for (int i = 0; i < 4; i++)
+    f[i] = feat (10 + i, tg.est[i].x + 2.1f, tg.est[i].y, 2.1f, 0.0f,
+        CT_FEATURE_TRACKED);
+  ct_observation obs = observe (f, 4);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  for (int i = 0; i < 4; i++) {
+    ck_assert_int_eq (tg.prop[i].kase, CT_CASE_KLT);
+    ck_assert_float_eq (tg.prop[i].mx, 2.1f);
+    ck_assert_float_eq (tg.prop[i].var, 1.0f);
+    ck_assert_int_eq (tg.cs[i].mode, CT_MODE_KLT);
+    ck_assert_float_eq (tg.cs[i].vx, 2.1f);
+  }
+}
+END_TEST
+
+START_TEST (test_lost_feature_uses_ar2_until_tra)
+{
+  /* Corner 0's feature is lost; it keeps its last motion with twice the
+   * variance for Tra - 1 frames, then tries re-association. */
+  ct_klt_feature f[4];
+  f[0] = feat (10, tg.est[0].x, tg.est[0].y, 0, 0, CT_FEATURE_LOST);
+  for (int i = 1; i < 4; i++)
+    f[i] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
+        CT_FEATURE_TRACKED);
+  ct_observation obs = observe (f, 4);
+  for (int k = 1; k < params.tra; k++) {
+    ct_target_choose_proposals (&tg, &obs, &ctx);
+    ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
+    ck_assert_float_eq (tg.prop[0].mx, 2.0f);
+    ck_assert_float_eq (tg.prop[0].var, 2.0f);
+    ck_assert_int_eq (tg.cs[0].mode, CT_MODE_AR2);
+    ck_assert_int_eq (tg.cs[0].lost_frames, k);
+    ck_assert_uint_eq (tg.cs[0].feature, 0);
+  }
+}
+END_TEST
+
+START_TEST (test_occluded_corner_uses_ar2)
+{
+  /* Corner 3 lies in another target's box: even with its feature tracked it
+   * keeps its last motion and drops the association. */
+  ct_box occ = { 115, 115, 30, 30 };
+  occluders[0] = occ;
+  ctx.n_occluders = 1;
+  ct_klt_feature f[4];
+  for (int i = 0; i < 4; i++)
+    f[i] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
+        CT_FEATURE_TRACKED);
+  f[3].dx = -5.0f; /* the occluder's motion */
+  ct_observation obs = observe (f, 4);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[3].kase, CT_CASE_AR2);
+  ck_assert_float_eq (tg.prop[3].mx, 2.0f);
+  ck_assert_float_eq (tg.prop[3].var, 2.0f);
+  ck_assert_int_eq (tg.cs[3].mode, CT_MODE_OCCLUDED);
+  ck_assert_uint_eq (tg.cs[3].feature, 0);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_KLT);
+}
+END_TEST
+
+START_TEST (test_reassociation_after_tra)
+{
+  tg.cs[0].feature = 0;
+  tg.cs[0].lost_frames = params.tra - 1;
+  ct_klt_feature f[6];
+  for (int i = 1; i < 4; i++)
+    f[i - 1] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
+        CT_FEATURE_TRACKED);
+  /* Near the predicted spot (est + 2, 0) but moving the other way: refused. */
+  f[3] = feat (20, tg.est[0].x + 3, tg.est[0].y, -2, 0, CT_FEATURE_TRACKED);
+  /* Similar motion but beyond 8 sigma: refused. */
+  f[4] = feat (21, tg.est[0].x + 2, tg.est[0].y + 9, 2, 0,
+      CT_FEATURE_TRACKED);
+  /* Similar motion, 3 px off: chosen. */
+  f[5] = feat (22, tg.est[0].x + 2, tg.est[0].y + 3, 2.5f, 0.5f,
+      CT_FEATURE_TRACKED);
+  ct_observation obs = observe (f, 6);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_FEATURE);
+  ck_assert_float_eq (tg.prop[0].mx, f[5].x);
+  ck_assert_float_eq (tg.prop[0].my, f[5].y);
+  ck_assert_float_eq (tg.prop[0].var, 1.0f);
+  ck_assert_uint_eq (tg.cs[0].feature, 22);
+  ck_assert_int_eq (tg.cs[0].lost_frames, 0);
+  ck_assert_int_eq (tg.cs[0].mode, CT_MODE_REASSOCIATED);
+}
+END_TEST
+
+START_TEST (test_no_reassociation_in_occlusion)
+{
+  tg.cs[0].feature = 0;
+  tg.cs[0].lost_frames = params.tra;
+  ct_klt_feature f[4];
+  for (int i = 1; i < 4; i++)
+    f[i - 1] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
+        CT_FEATURE_TRACKED);
+  f[3] = feat (22, tg.est[0].x + 2, tg.est[0].y + 3, 2, 0,
+      CT_FEATURE_TRACKED);
+  /* The candidate lies in another target's box, the corner does not. */
+  ct_box occ = { f[3].x - 1, f[3].y - 1, 2, 2 };
+  occluders[0] = occ;
+  ctx.n_occluders = 1;
+  ct_observation obs = observe (f, 4);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
+  ck_assert_int_eq (tg.cs[0].mode, CT_MODE_AR2);
+  /* A feature another target holds is refused too. */
+  ctx.n_occluders = 0;
+  taken[0] = 22;
+  ctx.n_taken = 1;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
+  ctx.n_taken = 0;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_FEATURE);
+}
+END_TEST
+
+START_TEST (test_feature_in_box_after_long_loss)
+{
+  /* No similar feature for 2 Tra frames: a Gaussian on a live feature in the
+   * box, the one farthest from the other corners. */
+  tg.cs[0].feature = 0;
+  tg.cs[0].lost_frames = 2 * params.tra - 1;
+  ct_klt_feature f[5];
+  for (int i = 1; i < 4; i++)
+    f[i - 1] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
+        CT_FEATURE_TRACKED);
+  f[3] = feat (30, 118, 102, 0, 0, CT_FEATURE_NEW);   /* next to corner 1 */
+  f[4] = feat (31, 95, 95, 0, 0, CT_FEATURE_NEW);     /* far from all */
+  ct_observation obs = observe (f, 5);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_FEATURE);
+  ck_assert_uint_eq (tg.cs[0].feature, 31);
+  ck_assert_float_eq (tg.prop[0].mx, 95.0f);
+}
+END_TEST
+
+START_TEST (test_distractor_motion_is_a_failure)
+{
+  /* Corner 2's feature stays still while the other three move 2 px: it is
+   * treated as lost, the others as tracked. */
+  ct_klt_feature f[4];
+  for (int i = 0; i < 4; i++)
+    f[i] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
+        CT_FEATURE_TRACKED);
+  f[2].dx = 0.0f;
+  ct_observation obs = observe (f, 4);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[2].kase, CT_CASE_AR2);
+  ck_assert_int_eq (tg.cs[2].mode, CT_MODE_AR2);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_KLT);
+}
+END_TEST
+
+static Suite *
+proposal_suite (void)
+{
+  Suite *s = suite_create ("proposal");
+  TCase *tc = tcase_create ("eq5");
+  tcase_add_checked_fixture (tc, setup, teardown);
+  tcase_add_test (tc, test_tracked_feature_uses_klt);
+  tcase_add_test (tc, test_lost_feature_uses_ar2_until_tra);
+  tcase_add_test (tc, test_occluded_corner_uses_ar2);
+  tcase_add_test (tc, test_reassociation_after_tra);
+  tcase_add_test (tc, test_no_reassociation_in_occlusion);
+  tcase_add_test (tc, test_feature_in_box_after_long_loss);
+  tcase_add_test (tc, test_distractor_motion_is_a_failure);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+CT_CHECK_MAIN (proposal_suite)
