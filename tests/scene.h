@@ -9,6 +9,10 @@
 
 #include "cornertrack.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
   float x0, y0;        /* centre at frame 0 */
   float vx, vy;        /* px per frame */
@@ -63,4 +67,7 @@ float box_iou (ct_box a, ct_box b);
 float box_centre_error (ct_box a, ct_box b);
 int ct_box_inside_any (const ct_box *boxes, int n, float x, float y);
 
+#ifdef __cplusplus
+}
+#endif
 #endif

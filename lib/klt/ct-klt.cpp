@@ -25,6 +25,7 @@ struct ct_klt {
    * OpenCV reuses a pyramid level whose size and type already match. */
   std::vector<cv::Mat> pyr_prev, pyr_cur;
   cv::Mat mask;
+  std::vector<cv::Rect> rois;
   std::vector<cv::Point2f> prev_pts, next_pts, back_pts, corners;
   std::vector<uchar> status, back_status;
   std::vector<float> residual, back_residual;
@@ -102,6 +103,7 @@ ct_klt_new (const ct_klt_params *p, ct_klt **out, ct_error *err)
     klt->next_pts.reserve (cap);
     klt->back_pts.reserve (cap);
     klt->corners.reserve (cap);
+    klt->rois.reserve (64);
     klt->status.reserve (cap);
     klt->back_status.reserve (cap);
     klt->residual.reserve (cap);
@@ -209,9 +211,9 @@ track (ct_klt *klt)
 /* Marks where new corners may appear: the regions (or the whole frame), less
  * a disc of min_distance around every live feature. */
 static void
-build_mask (ct_klt *klt, const ct_box *regions, int n_regions,
-    std::vector<cv::Rect> &rois)
+build_mask (ct_klt *klt, const ct_box *regions, int n_regions)
 {
+  std::vector<cv::Rect> &rois = klt->rois;
   cv::Rect frame (0, 0, klt->width, klt->height);
   rois.clear ();
   if (regions == NULL) {
@@ -252,8 +254,8 @@ detect (ct_klt *klt, const cv::Mat &img, const ct_box *regions, int n_regions)
   if (budget <= 0)
     return;
 
-  std::vector<cv::Rect> rois;
-  build_mask (klt, regions, n_regions, rois);
+  const std::vector<cv::Rect> &rois = klt->rois;
+  build_mask (klt, regions, n_regions);
   for (size_t r = 0; r < rois.size () && budget > 0; r++) {
     /* Share what is left among the regions still to search. */
     int want = (int) ((budget + (rois.size () - r) - 1) / (rois.size () - r));

@@ -1,0 +1,297 @@
+/* The tracker's public contract: arguments, ids, lifecycle, errors. */
+#include <math.h>
+#include <string.h>
+
+#include "ct-check.h"
+#include "scene.h"
+
+static ct_params params;
+static ct_rng rng;
+static ct_tracker *tracker;
+static scene *sc;
+
+static void
+setup (void)
+{
+  ct_params_init (&params);
+  params.max_targets = 4;
+  ct_rng_seed (&rng, 1);
+  ck_assert_int_eq (ct_tracker_new (&params, &rng, &tracker, NULL), CT_OK);
+  sc = scene_new (160, 120, 4);
+  scene_object o = { 60, 60, 1.0f, 0.0f, 40, 30, 1.0f, 0.0f, 5 };
+  scene_add_object (sc, &o);
+}
+
+static void
+teardown (void)
+{
+  ct_tracker_free (tracker);
+  scene_free (sc);
+}
+
+static void
+step (int f)
+{
+  scene_render (sc, f);
+  ct_frame fr = scene_frame (sc);
+  ct_gray_view g = scene_gray (sc);
+  ct_error err;
+  ck_assert_msg (ct_tracker_process (tracker, &fr, &g, &err) == CT_OK, "%s",
+      err.message);
+}
+
+START_TEST (test_bad_params)
+{
+  ct_params p;
+  ct_params_init (&p);
+  ck_assert_int_eq (ct_params_validate (&p, NULL), CT_OK);
+  ct_error err;
+  ct_tracker *t = NULL;
+  p.n_corners = 0;
+  ck_assert_int_eq (ct_tracker_new (&p, &rng, &t, &err), CT_ERR_INVALID);
+  ck_assert_ptr_null (t);
+  ck_assert_ptr_nonnull (strstr (err.message, "n_corners"));
+  ct_params_init (&p);
+  p.alpha = 1.5;
+  ck_assert_int_eq (ct_params_validate (&p, &err), CT_ERR_INVALID);
+  ck_assert_ptr_nonnull (strstr (err.message, "alpha"));
+  ct_params_init (&p);
+  p.sigma = NAN;
+  ck_assert_int_eq (ct_params_validate (&p, &err), CT_ERR_INVALID);
+  ct_params_init (&p);
+  p.klt.pyramid_levels = 20;
+  ck_assert_int_eq (ct_params_validate (&p, &err), CT_ERR_INVALID);
+  ck_assert_ptr_nonnull (strstr (err.message, "pyramid_levels"));
+  ct_params_init (&p);
+  ck_assert_int_eq (ct_tracker_new (&p, NULL, &t, &err), CT_ERR_INVALID);
+  ck_assert_int_eq (ct_tracker_new (&p, &rng, NULL, &err), CT_ERR_INVALID);
+  ck_assert_str_eq (ct_status_name (CT_ERR_FULL), "tracker full");
+}
+END_TEST
+
+START_TEST (test_add_rejects_bad_boxes)
+{
+  ct_error err;
+  ct_box zero = { 10, 10, 0, 20 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &zero, 0, NULL, &err),
+      CT_ERR_INVALID);
+  ck_assert_ptr_nonnull (strstr (err.message, "no area"));
+  ct_box nan = { NAN, 10, 10, 10 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &nan, 0, NULL, &err),
+      CT_ERR_INVALID);
+  ck_assert_int_eq (ct_tracker_add_target (tracker, NULL, 0, NULL, &err),
+      CT_ERR_INVALID);
+  ck_assert_int_eq (ct_tracker_n_targets (tracker), 0);
+}
+END_TEST
+
+START_TEST (test_ids)
+{
+  ct_box b = { 40, 45, 40, 30 };
+  uint32_t a, c, d, e;
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &a, NULL), CT_OK);
+  ck_assert_uint_eq (a, 1);
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 10, &c, NULL), CT_OK);
+  ck_assert_uint_eq (c, 10);
+  /* A requested id in use is refused; the next free one follows the
+   * largest given. */
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 10, NULL, NULL),
+      CT_ERR_INVALID);
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &d, NULL), CT_OK);
+  ck_assert_uint_eq (d, 11);
+  ck_assert_int_eq (ct_tracker_remove_target (tracker, a), CT_OK);
+  ck_assert_int_eq (ct_tracker_remove_target (tracker, a), CT_ERR_NOT_FOUND);
+  /* Ids are never reused, not after removal and not after a reset. */
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &e, NULL), CT_OK);
+  ck_assert_uint_eq (e, 12);
+  ct_tracker_reset (tracker);
+  ck_assert_int_eq (ct_tracker_n_targets (tracker), 0);
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &e, NULL), CT_OK);
+  ck_assert_uint_eq (e, 13);
+}
+END_TEST
+
+START_TEST (test_full)
+{
+  ct_box b = { 40, 45, 40, 30 };
+  ct_error err;
+  for (int i = 0; i < params.max_targets; i++)
+    ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
+        CT_OK);
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, &err),
+      CT_ERR_FULL);
+  ck_assert_int_eq (err.code, CT_ERR_FULL);
+}
+END_TEST
+
+START_TEST (test_pending_then_listed)
+{
+  ct_box b = scene_truth (sc, 0, 0);
+  uint32_t id;
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &id, NULL), CT_OK);
+  int n = -1;
+  ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (n, 0);
+  step (0);
+  const ct_track *t = ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (n, 1);
+  ck_assert_uint_eq (t[0].id, id);
+  ck_assert_int_eq (t[0].n_corners, params.n_corners);
+  ck_assert_int_eq (t[0].state, CT_TRACK_TRACKING);
+  ck_assert_float_ge (box_iou (t[0].box, b), 0.99f);
+  for (int f = 1; f < 10; f++)
+    step (f);
+  t = ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (t[0].age, 9);
+  ck_assert_int_eq (t[0].since_confident, 0);
+  ck_assert_float_ge (box_iou (t[0].box, scene_truth (sc, 0, 9)), 0.7f);
+}
+END_TEST
+
+START_TEST (test_box_outside_is_dropped)
+{
+  ct_box b = { 500, 500, 20, 20 };
+  uint32_t id;
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &id, NULL), CT_OK);
+  step (0);
+  int n, nd;
+  ct_tracker_get_tracks (tracker, &n);
+  const uint32_t *dropped = ct_tracker_get_dropped (tracker, &nd);
+  ck_assert_int_eq (n, 0);
+  ck_assert_int_eq (nd, 1);
+  ck_assert_uint_eq (dropped[0], id);
+  step (1);
+  ct_tracker_get_dropped (tracker, &nd);
+  ck_assert_int_eq (nd, 0);
+}
+END_TEST
+
+START_TEST (test_restart_and_rescale)
+{
+  ct_box b = scene_truth (sc, 0, 0);
+  uint32_t id;
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &id, NULL), CT_OK);
+  for (int f = 0; f < 5; f++)
+    step (f);
+  /* After a jump the target starts again inside its last box. */
+  ct_tracker_restart (tracker);
+  step (20);
+  int n;
+  const ct_track *t = ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (n, 1);
+  ck_assert_uint_eq (t[0].id, id);
+  ct_box before = t[0].box;
+  ck_assert_int_eq (ct_tracker_rescale (tracker, 2.0, 0.5, NULL), CT_OK);
+  t = ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (n, 0); /* pending until the next frame */
+  ck_assert_int_eq (ct_tracker_n_targets (tracker), 1);
+  ck_assert_int_eq (ct_tracker_rescale (tracker, 0.0, 1.0, NULL),
+      CT_ERR_INVALID);
+  ck_assert_int_eq (ct_tracker_rescale (tracker, 0.5, 2.0, NULL), CT_OK);
+  step (21);
+  t = ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (n, 1);
+  ck_assert_float_ge (box_iou (t[0].box, before), 0.9f);
+}
+END_TEST
+
+START_TEST (test_process_rejects_bad_frames)
+{
+  ct_box b = { 40, 45, 40, 30 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL), CT_OK);
+  scene_render (sc, 0);
+  ct_frame fr = scene_frame (sc);
+  ct_gray_view g = scene_gray (sc);
+  ct_error err;
+  ct_gray_view small = g;
+  small.width = 100;
+  ck_assert_int_eq (ct_tracker_process (tracker, &fr, &small, &err),
+      CT_ERR_INVALID);
+  ck_assert_ptr_nonnull (strstr (err.message, "does not match"));
+  ct_frame bad = fr;
+  bad.strides[0] = 10;
+  ck_assert_int_eq (ct_tracker_process (tracker, &bad, &g, &err),
+      CT_ERR_INVALID);
+  ck_assert_int_eq (ct_tracker_process (tracker, NULL, &g, &err),
+      CT_ERR_INVALID);
+  ck_assert_int_eq (ct_tracker_process (tracker, &fr, NULL, &err),
+      CT_ERR_INVALID);
+  /* Refusals leave it working. */
+  ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, &err), CT_OK);
+}
+END_TEST
+
+START_TEST (test_idle_tracker)
+{
+  step (0);
+  int n = -1;
+  ck_assert_ptr_nonnull (ct_tracker_get_tracks (tracker, &n));
+  ck_assert_int_eq (n, 0);
+  ct_tracker_free (NULL);
+}
+END_TEST
+
+START_TEST (test_yuv_matches_rgb)
+{
+  /* The same scene as RGB and as I420 (converted here, BT.601) gives tracks
+   * within a pixel: colour is histogrammed in RGB for every format. */
+  enum { W = 160, H = 120 };
+  static uint8_t y[W * H], u[W * H / 4], v[W * H / 4], gray[W * H];
+  ct_rng r2;
+  ct_rng_seed (&r2, 1);
+  ct_tracker *yuv;
+  ck_assert_int_eq (ct_tracker_new (&params, &r2, &yuv, NULL), CT_OK);
+  ct_box b = scene_truth (sc, 0, 0);
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL), CT_OK);
+  ck_assert_int_eq (ct_tracker_add_target (yuv, &b, 0, NULL, NULL), CT_OK);
+  for (int f = 0; f < 30; f++) {
+    step (f);
+    ct_frame rgb = scene_frame (sc);
+    for (int py = 0; py < H; py++)
+      for (int px = 0; px < W; px++) {
+        const uint8_t *p = rgb.planes[0] + py * rgb.strides[0] + px * 3;
+        y[py * W + px] = (uint8_t) ((66 * p[0] + 129 * p[1] + 25 * p[2] + 128)
+            / 256 + 16);
+        if (px % 2 == 0 && py % 2 == 0) {
+          int cu = (-38 * p[0] - 74 * p[1] + 112 * p[2] + 128) / 256 + 128;
+          int cv = (112 * p[0] - 94 * p[1] - 18 * p[2] + 128) / 256 + 128;
+          u[(py / 2) * (W / 2) + px / 2] = (uint8_t) cu;
+          v[(py / 2) * (W / 2) + px / 2] = (uint8_t) cv;
+        }
+      }
+    ct_frame i420 = { CT_FORMAT_I420, W, H, { y, u, v }, { W, W / 2, W / 2 } };
+    ck_assert_int_eq (ct_frame_to_gray (&i420, gray, W, NULL), CT_OK);
+    ct_gray_view g = { gray, W, H, W };
+    ck_assert_int_eq (ct_tracker_process (yuv, &i420, &g, NULL), CT_OK);
+  }
+  int na, nb;
+  const ct_track *ta = ct_tracker_get_tracks (tracker, &na);
+  const ct_track *tb = ct_tracker_get_tracks (yuv, &nb);
+  ck_assert_int_eq (na, 1);
+  ck_assert_int_eq (nb, 1);
+  ck_assert_float_le (box_centre_error (ta[0].box, tb[0].box), 1.0f);
+  ct_tracker_free (yuv);
+}
+END_TEST
+
+static Suite *
+tracker_suite (void)
+{
+  Suite *s = suite_create ("tracker");
+  TCase *api = tcase_create ("api");
+  tcase_add_checked_fixture (api, setup, teardown);
+  tcase_add_test (api, test_bad_params);
+  tcase_add_test (api, test_add_rejects_bad_boxes);
+  tcase_add_test (api, test_ids);
+  tcase_add_test (api, test_full);
+  tcase_add_test (api, test_pending_then_listed);
+  tcase_add_test (api, test_box_outside_is_dropped);
+  tcase_add_test (api, test_restart_and_rescale);
+  tcase_add_test (api, test_process_rejects_bad_frames);
+  tcase_add_test (api, test_idle_tracker);
+  tcase_add_test (api, test_yuv_matches_rgb);
+  suite_add_tcase (s, api);
+  return s;
+}
+
+CT_CHECK_MAIN (tracker_suite)
