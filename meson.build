@@ -36,6 +36,12 @@ if not opencv_dep.found()
     ])
 endif
 
+cdata = configuration_data()
+cdata.set_quoted('PACKAGE', meson.project_name())
+cdata.set_quoted('PACKAGE_VERSION', meson.project_version())
+configure_file(output : 'config.h', configuration : cdata)
+config_inc = include_directories('.')
+
 subdir('lib')
 
 gst_dep = dependency('gstreamer-1.0', version : gst_req, required : get_option('plugin'))

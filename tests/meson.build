@@ -36,3 +36,18 @@ benchmark('tracker', bench_tracker, timeout : 1800)
 bench_klt = executable('bench-klt', 'bench-klt.cpp',
   dependencies : [scene_dep, opencv_dep])
 benchmark('klt', bench_klt, timeout : 1800)
+
+gstcheck_dep = dependency('gstreamer-check-1.0', version : gst_req,
+  required : false)
+if build_plugin and gstcheck_dep.found()
+  # Our plugin from the build tree, the system's for everything else, and a
+  # registry of the tests' own.
+  plugin_env = environment()
+  plugin_env.set('GST_PLUGIN_PATH_1_0', plugin_build_dir)
+  plugin_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', gst_dep.get_variable('pluginsdir'))
+  plugin_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'registry.dat')
+  test('element', executable('test-element', 'test-element.c',
+      dependencies : [scene_dep, gstcheck_dep, gstvideo_dep, libm]),
+    env : plugin_env, suite : 'plugin', depends : gstcornertrack,
+    timeout : 300)
+endif

@@ -1,0 +1,1002 @@
+/* GStreamer
+ * cornertrack: multi-target tracking with a corner-based particle filter
+ *
+ * This library is free software; you can redistribute it and/or modify it
+ * under the terms of the GNU Library General Public License as published by
+ * the Free Software Foundation; either version 2 of the License, or (at your
+ * option) any later version.
+ */
+
+/**
+ * SECTION:element-cornertrack
+ * @title: cornertrack
+ * @see_also: cornertrackoverlay
+ *
+ * Follows objects through a video with the corner-based particle filter of
+ * Dore, Beoldo and Regazzoni ("Multitarget Tracking with a Corner-based
+ * Particle Filter"): each target is a set of KLT corners sampled by a
+ * particle filter, and all targets share one KLT pass per frame. Pixels pass
+ * through untouched; every buffer leaves with one
+ * #GstVideoRegionOfInterestMeta per live track.
+ *
+ * Targets start from boxes: the #GstCornerTrack:targets property at start,
+ * the #GstCornerTrack::add-target action signal at any time, or upstream
+ * region-of-interest meta of the type #GstCornerTrack:init-from-meta names
+ * (a detector element such as `facedetect` upstream drives the tracker).
+ * A track runs until it is lost for #GstCornerTrack:lost-timeout frames,
+ * then #GstCornerTrack::target-dropped announces it.
+ *
+ * ## The meta
+ * Each #GstVideoRegionOfInterestMeta has `roi_type` from
+ * #GstCornerTrack:roi-type, the box clipped to the frame, and `id` set to
+ * the track id (elements that copy the meta, such as videoscale, keep `id`
+ * but drop the params). Its params are:
+ *
+ * * `cornertrack`: `id` (G_TYPE_UINT), `state` (G_TYPE_STRING: "tracking",
+ *   "occluded" or "lost"), `confidence` (G_TYPE_DOUBLE, 0 to 1), `age`
+ *   (G_TYPE_INT, frames since the track started), `since-confident`
+ *   (G_TYPE_INT), `x`, `y`, `w`, `h` (G_TYPE_DOUBLE, the unclipped box),
+ *   `corners` (GstValueArray of GstValueArray pairs of doubles, x then y),
+ *   `corner-modes` (GstValueArray of strings: "klt", "ar2", "reassociated"
+ *   or "occluded", which branch of the paper's eq. 5 moved each corner).
+ * * `object_id`: `id` (G_TYPE_INT), the convention DL Streamer uses.
+ *
+ * ## The messages
+ * With #GstCornerTrack:post-messages, an element message named `cornertrack`
+ * is posted for every frame, with the fields:
+ *
+ * * `timestamp` (G_TYPE_UINT64): the buffer's presentation time stamp.
+ * * `stream-time` (G_TYPE_UINT64): its stream time.
+ * * `running-time` (G_TYPE_UINT64): its running time.
+ * * `duration` (G_TYPE_UINT64): its duration.
+ * * `tracks` (GstValueArray of GstStructure `track`): for each live track
+ *   `id` (G_TYPE_UINT), `x`, `y`, `w`, `h` (G_TYPE_UINT, the clipped box),
+ *   `state` (G_TYPE_STRING) and `confidence` (G_TYPE_DOUBLE).
+ *
+ * and a `cornertrack-dropped` element message with `id` (G_TYPE_UINT) when a
+ * track is dropped.
+ *
+ * ## Discontinuities and resolution changes
+ * A flush, a new segment (a seek), a discontinuous buffer or EOS makes the
+ * next frame start afresh: features are detected again and every target is
+ * re-initialised inside its last box, instead of being tracked across the
+ * jump. A change of resolution scales every target's box to the new size and
+ * re-initialises it there.
+ *
+ * ## Example launch lines
+ * |[
+ * gst-launch-1.0 filesrc location=vtest.avi ! decodebin ! videoconvert ! \
+ *     cornertrack targets="440,150,40,110;600,190,40,100" ! \
+ *     cornertrackoverlay ! videoconvert ! autovideosink
+ * ]| Tracks two people from their first boxes and draws them.
+ * |[
+ * gst-launch-1.0 -m videotestsrc is-live=true pattern=ball ! \
+ *     cornertrack post-messages=true targets="140,100,40,40" ! fakesink
+ * ]| Prints a `cornertrack` message a frame.
+ */
+
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+
+#include "gstcornertrack.h"
+
+#include <math.h>
+
+#include "cornertrack.h"
+#include "gstcornertrackboxes.h"
+#include "gstcornertrackmeta.h"
+
+GST_DEBUG_CATEGORY_STATIC (gst_corner_track_debug);
+#define GST_CAT_DEFAULT gst_corner_track_debug
+
+/* The tracker's own defaults come from ct_params_init(), the one place they
+ * are documented; these are the element's. */
+#define DEFAULT_SEED 1
+#define DEFAULT_TARGETS NULL
+#define DEFAULT_ROI_TYPE "object"
+#define DEFAULT_POST_MESSAGES FALSE
+#define DEFAULT_INIT_FROM_META NULL
+
+enum
+{
+  PROP_0,
+  PROP_N_CORNERS,
+  PROP_N_PARTICLES,
+  PROP_ALPHA,
+  PROP_SIGMA,
+  PROP_TRA,
+  PROP_PATCH_RADIUS,
+  PROP_RESAMPLE_THRESHOLD,
+  PROP_PROPOSAL_CORRECTION,
+  PROP_SEED,
+  PROP_MAX_TARGETS,
+  PROP_LOST_TIMEOUT,
+  PROP_MAX_FEATURES,
+  PROP_TARGETS,
+  PROP_ROI_TYPE,
+  PROP_POST_MESSAGES,
+  PROP_INIT_FROM_META,
+  PROP_STATS,
+};
+
+enum
+{
+  SIGNAL_ADD_TARGET,
+  SIGNAL_REMOVE_TARGET,
+  SIGNAL_CLEAR,
+  SIGNAL_TARGET_DROPPED,
+  N_SIGNALS
+};
+
+static guint signals[N_SIGNALS];
+
+struct _GstCornerTrack
+{
+  GstVideoFilter parent;
+
+  /* Settings, under the object lock. */
+  ct_params params;
+  guint64 seed;
+  gchar *targets;
+  gchar *roi_type;
+  gboolean post_messages;
+  gchar *init_from_meta;
+
+  /* Stream state, under lock: the tracker runs in the streaming thread and
+   * the action signals come from any thread. */
+  GMutex lock;
+  ct_rng rng;
+  ct_tracker *tracker;
+  GArray *initial;          /* boxes of `targets`, added at the first caps */
+  GArray *pending;          /* boxes added since the last frame: they start
+                             * at the next one and cover upstream meta */
+  gboolean restart;
+  gint width, height;
+  ct_format format;
+  guint8 *gray;
+  guint64 frames, busy_ns, klt_ns, filter_ns;
+};
+
+#define VIDEO_FORMATS \
+    "{ RGB, BGR, RGBx, BGRx, xRGB, xBGR, RGBA, BGRA, ARGB, ABGR, I420, NV12 }"
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+
+#define gst_corner_track_parent_class parent_class
+G_DEFINE_TYPE (GstCornerTrack, gst_corner_track, GST_TYPE_VIDEO_FILTER);
+GST_ELEMENT_REGISTER_DEFINE (cornertrack, "cornertrack", GST_RANK_NONE,
+    GST_TYPE_CORNER_TRACK);
+
+static gboolean
+to_ct_format (GstVideoFormat f, ct_format * out)
+{
+  switch (f) {
+    case GST_VIDEO_FORMAT_RGB: *out = CT_FORMAT_RGB; return TRUE;
+    case GST_VIDEO_FORMAT_BGR: *out = CT_FORMAT_BGR; return TRUE;
+    case GST_VIDEO_FORMAT_RGBx: *out = CT_FORMAT_RGBX; return TRUE;
+    case GST_VIDEO_FORMAT_BGRx: *out = CT_FORMAT_BGRX; return TRUE;
+    case GST_VIDEO_FORMAT_xRGB: *out = CT_FORMAT_XRGB; return TRUE;
+    case GST_VIDEO_FORMAT_xBGR: *out = CT_FORMAT_XBGR; return TRUE;
+    case GST_VIDEO_FORMAT_RGBA: *out = CT_FORMAT_RGBA; return TRUE;
+    case GST_VIDEO_FORMAT_BGRA: *out = CT_FORMAT_BGRA; return TRUE;
+    case GST_VIDEO_FORMAT_ARGB: *out = CT_FORMAT_ARGB; return TRUE;
+    case GST_VIDEO_FORMAT_ABGR: *out = CT_FORMAT_ABGR; return TRUE;
+    case GST_VIDEO_FORMAT_I420: *out = CT_FORMAT_I420; return TRUE;
+    case GST_VIDEO_FORMAT_NV12: *out = CT_FORMAT_NV12; return TRUE;
+    default: return FALSE;
+  }
+}
+
+/* A box that lies wholly outside the frame can never start a track. */
+static gboolean
+box_in_frame (const ct_box * b, gint width, gint height)
+{
+  return b->x < width && b->y < height && b->x + b->w > 0 && b->y + b->h > 0;
+}
+
+/* Adds a box for the tracker under self->lock; 0 and a warning on failure. */
+static guint
+add_box_locked (GstCornerTrack * self, const ct_box * b, const gchar * from)
+{
+  if (self->width > 0 && !box_in_frame (b, self->width, self->height)) {
+    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
+        ("Target box %g,%g,%g,%g from %s lies outside the %dx%d frame; "
+            "ignored.", b->x, b->y, b->w, b->h, from, self->width,
+            self->height), (NULL));
+    return 0;
+  }
+  ct_error err;
+  uint32_t id = 0;
+  if (ct_tracker_add_target (self->tracker, b, 0, &id, &err) != CT_OK) {
+    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
+        ("Could not add target %g,%g,%g,%g from %s: %s", b->x, b->y, b->w,
+            b->h, from, err.message), (NULL));
+    return 0;
+  }
+  g_array_append_val (self->pending, *b);
+  GST_DEBUG_OBJECT (self, "target %u from %s: %g,%g,%g,%g", id, from, b->x,
+      b->y, b->w, b->h);
+  return id;
+}
+
+static guint
+gst_corner_track_add_target (GstCornerTrack * self, gdouble x, gdouble y,
+    gdouble w, gdouble h)
+{
+  if (!(w > 0 && h > 0 && isfinite (x) && isfinite (y) && isfinite (w)
+          && isfinite (h))) {
+    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
+        ("add-target: box %g,%g,%g,%g has no area; ignored.", x, y, w, h),
+        (NULL));
+    return 0;
+  }
+  ct_box b = { (float) x, (float) y, (float) w, (float) h };
+  guint id = 0;
+  g_mutex_lock (&self->lock);
+  if (self->tracker == NULL)
+    GST_WARNING_OBJECT (self, "add-target before the element started");
+  else
+    id = add_box_locked (self, &b, "add-target");
+  g_mutex_unlock (&self->lock);
+  return id;
+}
+
+static gboolean
+gst_corner_track_remove_target (GstCornerTrack * self, guint id)
+{
+  gboolean found = FALSE;
+  g_mutex_lock (&self->lock);
+  if (self->tracker != NULL)
+    found = ct_tracker_remove_target (self->tracker, id) == CT_OK;
+  g_mutex_unlock (&self->lock);
+  return found;
+}
+
+static void
+gst_corner_track_clear (GstCornerTrack * self)
+{
+  g_mutex_lock (&self->lock);
+  if (self->tracker != NULL)
+    ct_tracker_reset (self->tracker);
+  g_array_set_size (self->pending, 0);
+  g_mutex_unlock (&self->lock);
+}
+
+static gboolean
+gst_corner_track_start (GstBaseTransform * trans)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (trans);
+  GST_OBJECT_LOCK (self);
+  ct_params p = self->params;
+  guint64 seed = self->seed;
+  gchar *targets = g_strdup (self->targets);
+  GST_OBJECT_UNLOCK (self);
+
+  GError *gerr = NULL;
+  GArray *boxes = gst_corner_track_parse_boxes (targets, &gerr);
+  g_free (targets);
+  if (boxes == NULL) {
+    GST_ELEMENT_ERROR (self, RESOURCE, SETTINGS,
+        ("Could not parse the targets property: %s", gerr->message),
+        ("expected boxes x,y,w,h separated by ';'"));
+    g_error_free (gerr);
+    return FALSE;
+  }
+
+  g_mutex_lock (&self->lock);
+  ct_rng_seed (&self->rng, seed);
+  ct_error err;
+  ct_status st = ct_tracker_new (&p, &self->rng, &self->tracker, &err);
+  if (st == CT_OK) {
+    self->initial = boxes;
+    self->restart = TRUE;
+    self->width = self->height = 0;
+    self->frames = self->busy_ns = self->klt_ns = self->filter_ns = 0;
+  }
+  g_mutex_unlock (&self->lock);
+  if (st != CT_OK) {
+    g_array_free (boxes, TRUE);
+    GST_ELEMENT_ERROR (self, RESOURCE, SETTINGS,
+        ("Invalid tracker settings: %s", err.message), (NULL));
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static gboolean
+gst_corner_track_stop (GstBaseTransform * trans)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (trans);
+  g_mutex_lock (&self->lock);
+  ct_tracker_free (self->tracker);
+  self->tracker = NULL;
+  if (self->initial != NULL)
+    g_array_free (self->initial, TRUE);
+  self->initial = NULL;
+  g_clear_pointer (&self->gray, g_free);
+  g_array_set_size (self->pending, 0);
+  g_mutex_unlock (&self->lock);
+  return TRUE;
+}
+
+static gboolean
+gst_corner_track_set_info (GstVideoFilter * filter, GstCaps * incaps,
+    GstVideoInfo * in_info, GstCaps * outcaps, GstVideoInfo * out_info)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (filter);
+  ct_format format;
+  if (!to_ct_format (GST_VIDEO_INFO_FORMAT (in_info), &format)) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
+        ("Unsupported video format %s",
+            gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (in_info))),
+        (NULL));
+    return FALSE;
+  }
+  gint width = GST_VIDEO_INFO_WIDTH (in_info);
+  gint height = GST_VIDEO_INFO_HEIGHT (in_info);
+  if (width < 8 || height < 8) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
+        ("Frames of %dx%d are too small to track in (8x8 at least)", width,
+            height), (NULL));
+    return FALSE;
+  }
+
+  g_mutex_lock (&self->lock);
+  if (self->width > 0 && (self->width != width || self->height != height)) {
+    GST_INFO_OBJECT (self, "resolution %dx%d -> %dx%d: targets rescaled",
+        self->width, self->height, width, height);
+    ct_tracker_rescale (self->tracker, (double) width / self->width,
+        (double) height / self->height, NULL);
+  }
+  if (self->width != width || self->height != height) {
+    g_free (self->gray);
+    self->gray = g_malloc ((gsize) width * height);
+  }
+  self->width = width;
+  self->height = height;
+  self->format = format;
+  if (self->initial != NULL) {
+    for (guint i = 0; i < self->initial->len; i++)
+      add_box_locked (self, &g_array_index (self->initial, ct_box, i),
+          "the targets property");
+    g_array_free (self->initial, TRUE);
+    self->initial = NULL;
+  }
+  g_mutex_unlock (&self->lock);
+  return TRUE;
+}
+
+static gboolean
+gst_corner_track_sink_event (GstBaseTransform * trans, GstEvent * event)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (trans);
+  switch (GST_EVENT_TYPE (event)) {
+    case GST_EVENT_FLUSH_STOP:
+    case GST_EVENT_SEGMENT:
+    case GST_EVENT_EOS:
+    case GST_EVENT_STREAM_START:
+      g_mutex_lock (&self->lock);
+      self->restart = TRUE;
+      g_mutex_unlock (&self->lock);
+      break;
+    default:
+      break;
+  }
+  return GST_BASE_TRANSFORM_CLASS (parent_class)->sink_event (trans, event);
+}
+
+static gfloat
+iou (const ct_box * a, const ct_box * b)
+{
+  gfloat x0 = MAX (a->x, b->x), y0 = MAX (a->y, b->y);
+  gfloat x1 = MIN (a->x + a->w, b->x + b->w);
+  gfloat y1 = MIN (a->y + a->h, b->y + b->h);
+  gfloat inter = MAX (x1 - x0, 0) * MAX (y1 - y0, 0);
+  gfloat uni = a->w * a->h + b->w * b->h - inter;
+  return uni > 0 ? inter / uni : 0;
+}
+
+/* A region is covered when a box already followed holds its centre or
+ * overlaps it by a third, or a box waiting to start overlaps it so. */
+static gboolean
+covered (const ct_box * r, const ct_track * tracks, gint n,
+    const GArray * pending)
+{
+  gfloat cx = r->x + r->w / 2, cy = r->y + r->h / 2;
+  for (gint k = 0; k < n; k++) {
+    const ct_box *b = &tracks[k].box;
+    if ((cx >= b->x && cx <= b->x + b->w && cy >= b->y && cy <= b->y + b->h)
+        || iou (r, b) >= 1.0f / 3)
+      return TRUE;
+  }
+  for (guint k = 0; k < pending->len; k++)
+    if (iou (r, &g_array_index (pending, ct_box, k)) >= 1.0f / 3)
+      return TRUE;
+  return FALSE;
+}
+
+static void
+start_from_meta_locked (GstCornerTrack * self, GstBuffer * buf, GQuark type)
+{
+  gint n;
+  const ct_track *tracks = ct_tracker_get_tracks (self->tracker, &n);
+  gpointer state = NULL;
+  GstMeta *m;
+  while ((m = gst_buffer_iterate_meta_filtered (buf, &state,
+              GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE)) != NULL) {
+    GstVideoRegionOfInterestMeta *roi = (GstVideoRegionOfInterestMeta *) m;
+    if (roi->roi_type != type || roi->w == 0 || roi->h == 0)
+      continue;
+    ct_box b = { roi->x, roi->y, roi->w, roi->h };
+    if (!covered (&b, tracks, n, self->pending))
+      add_box_locked (self, &b, "upstream meta");
+  }
+}
+
+static ct_frame
+frame_view (const GstVideoFrame * vf, ct_format format)
+{
+  ct_frame f = { format, GST_VIDEO_FRAME_WIDTH (vf),
+    GST_VIDEO_FRAME_HEIGHT (vf), { NULL, NULL, NULL }, { 0, 0, 0 } };
+  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES (vf) && i < 3; i++) {
+    f.planes[i] = GST_VIDEO_FRAME_PLANE_DATA (vf, i);
+    f.strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE (vf, i);
+  }
+  return f;
+}
+
+static GstFlowReturn
+gst_corner_track_transform_ip (GstBaseTransform * trans, GstBuffer * buf)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (trans);
+  GstVideoFilter *filter = GST_VIDEO_FILTER (trans);
+  if (G_UNLIKELY (!filter->negotiated)) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
+        ("buffer before caps"));
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+
+  /* Read only: the pixels are never written, so shared memory is not
+   * copied; only the metadata changes. NO_REF keeps the buffer writable. */
+  GstVideoFrame vf;
+  if (!gst_video_frame_map (&vf, &filter->in_info, buf,
+          GST_MAP_READ | GST_VIDEO_FRAME_MAP_FLAG_NO_REF)) {
+    GST_ELEMENT_ERROR (self, STREAM, FAILED,
+        ("Could not map a video buffer for reading"), (NULL));
+    return GST_FLOW_ERROR;
+  }
+
+  GST_OBJECT_LOCK (self);
+  gchar *roi_type = g_strdup (self->roi_type);
+  gboolean post = self->post_messages;
+  GQuark init_type = self->init_from_meta && self->init_from_meta[0]
+      ? g_quark_from_string (self->init_from_meta) : 0;
+  GST_OBJECT_UNLOCK (self);
+
+  GstClockTime ts = GST_BUFFER_PTS (buf);
+  gint64 t0 = g_get_monotonic_time ();
+  g_mutex_lock (&self->lock);
+  if (self->restart || GST_BUFFER_FLAG_IS_SET (buf, GST_BUFFER_FLAG_DISCONT)) {
+    GST_DEBUG_OBJECT (self, "discontinuity: starting afresh at %"
+        GST_TIME_FORMAT, GST_TIME_ARGS (ts));
+    ct_tracker_restart (self->tracker);
+    self->restart = FALSE;
+  }
+  if (init_type != 0)
+    start_from_meta_locked (self, buf, init_type);
+
+  ct_frame f = frame_view (&vf, self->format);
+  ct_gray_view g = { f.planes[0], f.width, f.height, f.strides[0] };
+  if (self->format != CT_FORMAT_I420 && self->format != CT_FORMAT_NV12) {
+    ct_frame_to_gray (&f, self->gray, f.width, NULL);
+    g.data = self->gray;
+    g.stride = f.width;
+  }
+  ct_error err;
+  ct_status st = ct_tracker_process (self->tracker, &f, &g, &err);
+  g_array_set_size (self->pending, 0);
+  GstStructure *msg = NULL;
+  GArray *dropped = NULL;
+  if (st == CT_OK) {
+    gint n, n_dropped;
+    const ct_track *tracks = ct_tracker_get_tracks (self->tracker, &n);
+    gst_corner_track_attach_meta (buf, tracks, n, roi_type, f.width,
+        f.height);
+    if (post) {
+      GstSegment *seg = &trans->segment;
+      msg = gst_corner_track_message_new (tracks, n, ts,
+          gst_segment_to_stream_time (seg, GST_FORMAT_TIME, ts),
+          gst_segment_to_running_time (seg, GST_FORMAT_TIME, ts),
+          GST_BUFFER_DURATION (buf), f.width, f.height);
+    }
+    const uint32_t *ids = ct_tracker_get_dropped (self->tracker, &n_dropped);
+    if (n_dropped > 0) {
+      dropped = g_array_new (FALSE, FALSE, sizeof (guint));
+      g_array_append_vals (dropped, ids, (guint) n_dropped);
+    }
+    ct_timing tm = ct_tracker_get_timing (self->tracker);
+    self->frames++;
+    self->busy_ns += (guint64) (g_get_monotonic_time () - t0) * 1000;
+    self->klt_ns += (guint64) (tm.klt_ms * 1e6);
+    self->filter_ns += (guint64) (tm.filter_ms * 1e6);
+  }
+  g_mutex_unlock (&self->lock);
+  gst_video_frame_unmap (&vf);
+  g_free (roi_type);
+
+  if (st != CT_OK) {
+    GST_ELEMENT_ERROR (self, STREAM, FAILED, ("Tracking failed"),
+        ("%s", err.message));
+    return GST_FLOW_ERROR;
+  }
+  if (msg != NULL)
+    gst_element_post_message (GST_ELEMENT (self),
+        gst_message_new_element (GST_OBJECT (self), msg));
+  for (guint i = 0; dropped != NULL && i < dropped->len; i++) {
+    guint id = g_array_index (dropped, guint, i);
+    GST_DEBUG_OBJECT (self, "track %u dropped", id);
+    g_signal_emit (self, signals[SIGNAL_TARGET_DROPPED], 0, id);
+    if (post)
+      gst_element_post_message (GST_ELEMENT (self),
+          gst_message_new_element (GST_OBJECT (self),
+              gst_structure_new ("cornertrack-dropped", "id", G_TYPE_UINT, id,
+                  NULL)));
+  }
+  if (dropped != NULL)
+    g_array_free (dropped, TRUE);
+  return GST_FLOW_OK;
+}
+
+static GstStructure *
+stats_locked (GstCornerTrack * self)
+{
+  return gst_structure_new ("cornertrack-stats",
+      "frames", G_TYPE_UINT64, self->frames,
+      "process-time", G_TYPE_UINT64, self->busy_ns,
+      "klt-time", G_TYPE_UINT64, self->klt_ns,
+      "filter-time", G_TYPE_UINT64, self->filter_ns,
+      "targets", G_TYPE_INT,
+      self->tracker ? ct_tracker_n_targets (self->tracker) : 0, NULL);
+}
+
+static void
+gst_corner_track_set_property (GObject * object, guint prop_id,
+    const GValue * value, GParamSpec * pspec)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (object);
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_N_CORNERS:
+      self->params.n_corners = g_value_get_int (value);
+      break;
+    case PROP_N_PARTICLES:
+      self->params.n_particles = g_value_get_int (value);
+      break;
+    case PROP_ALPHA:
+      self->params.alpha = g_value_get_double (value);
+      break;
+    case PROP_SIGMA:
+      self->params.sigma = g_value_get_double (value);
+      break;
+    case PROP_TRA:
+      self->params.tra = g_value_get_int (value);
+      break;
+    case PROP_PATCH_RADIUS:
+      self->params.patch_radius = g_value_get_double (value);
+      break;
+    case PROP_RESAMPLE_THRESHOLD:
+      self->params.resample_threshold = g_value_get_double (value);
+      break;
+    case PROP_PROPOSAL_CORRECTION:
+      self->params.proposal_correction = g_value_get_boolean (value);
+      break;
+    case PROP_SEED:
+      self->seed = g_value_get_uint64 (value);
+      break;
+    case PROP_MAX_TARGETS:
+      self->params.max_targets = g_value_get_int (value);
+      break;
+    case PROP_LOST_TIMEOUT:
+      self->params.lost_timeout = g_value_get_int (value);
+      break;
+    case PROP_MAX_FEATURES:
+      self->params.klt.max_features = g_value_get_int (value);
+      break;
+    case PROP_TARGETS:
+      g_free (self->targets);
+      self->targets = g_value_dup_string (value);
+      break;
+    case PROP_ROI_TYPE:
+      g_free (self->roi_type);
+      self->roi_type = g_value_dup_string (value);
+      if (self->roi_type == NULL || self->roi_type[0] == '\0') {
+        g_free (self->roi_type);
+        self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
+      }
+      break;
+    case PROP_POST_MESSAGES:
+      self->post_messages = g_value_get_boolean (value);
+      break;
+    case PROP_INIT_FROM_META:
+      g_free (self->init_from_meta);
+      self->init_from_meta = g_value_dup_string (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_corner_track_get_property (GObject * object, guint prop_id,
+    GValue * value, GParamSpec * pspec)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (object);
+  if (prop_id == PROP_STATS) {
+    g_mutex_lock (&self->lock);
+    g_value_take_boxed (value, stats_locked (self));
+    g_mutex_unlock (&self->lock);
+    return;
+  }
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_N_CORNERS:
+      g_value_set_int (value, self->params.n_corners);
+      break;
+    case PROP_N_PARTICLES:
+      g_value_set_int (value, self->params.n_particles);
+      break;
+    case PROP_ALPHA:
+      g_value_set_double (value, self->params.alpha);
+      break;
+    case PROP_SIGMA:
+      g_value_set_double (value, self->params.sigma);
+      break;
+    case PROP_TRA:
+      g_value_set_int (value, self->params.tra);
+      break;
+    case PROP_PATCH_RADIUS:
+      g_value_set_double (value, self->params.patch_radius);
+      break;
+    case PROP_RESAMPLE_THRESHOLD:
+      g_value_set_double (value, self->params.resample_threshold);
+      break;
+    case PROP_PROPOSAL_CORRECTION:
+      g_value_set_boolean (value, self->params.proposal_correction);
+      break;
+    case PROP_SEED:
+      g_value_set_uint64 (value, self->seed);
+      break;
+    case PROP_MAX_TARGETS:
+      g_value_set_int (value, self->params.max_targets);
+      break;
+    case PROP_LOST_TIMEOUT:
+      g_value_set_int (value, self->params.lost_timeout);
+      break;
+    case PROP_MAX_FEATURES:
+      g_value_set_int (value, self->params.klt.max_features);
+      break;
+    case PROP_TARGETS:
+      g_value_set_string (value, self->targets);
+      break;
+    case PROP_ROI_TYPE:
+      g_value_set_string (value, self->roi_type);
+      break;
+    case PROP_POST_MESSAGES:
+      g_value_set_boolean (value, self->post_messages);
+      break;
+    case PROP_INIT_FROM_META:
+      g_value_set_string (value, self->init_from_meta);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_corner_track_finalize (GObject * object)
+{
+  GstCornerTrack *self = GST_CORNER_TRACK (object);
+  ct_tracker_free (self->tracker);
+  if (self->initial != NULL)
+    g_array_free (self->initial, TRUE);
+  g_free (self->gray);
+  g_free (self->targets);
+  g_free (self->roi_type);
+  g_free (self->init_from_meta);
+  g_array_free (self->pending, TRUE);
+  g_mutex_clear (&self->lock);
+  G_OBJECT_CLASS (parent_class)->finalize (object);
+}
+
+#define TRACKER_FLAGS \
+    (G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)
+
+static void
+gst_corner_track_class_init (GstCornerTrackClass * klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
+  GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
+  ct_params def;
+  ct_params_init (&def);
+
+  gobject_class->set_property = gst_corner_track_set_property;
+  gobject_class->get_property = gst_corner_track_get_property;
+  gobject_class->finalize = gst_corner_track_finalize;
+
+  /**
+   * GstCornerTrack:n-corners:
+   *
+   * Corners per target, the paper's nx/2 (8: a 16-dimensional state).
+   * Applies from the next start.
+   */
+  g_object_class_install_property (gobject_class, PROP_N_CORNERS,
+      g_param_spec_int ("n-corners", "Corners",
+          "Corners in each target's state (applies at start)", 1, 32,
+          def.n_corners, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:n-particles:
+   *
+   * Particles per target (160 in the paper).
+   */
+  g_object_class_install_property (gobject_class, PROP_N_PARTICLES,
+      g_param_spec_int ("n-particles", "Particles",
+          "Particles per target (applies at start)", 1, 4096,
+          def.n_particles, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:alpha:
+   *
+   * Weight of the shape likelihood in the paper's eq. 10; colour gets
+   * 1 - alpha.
+   */
+  g_object_class_install_property (gobject_class, PROP_ALPHA,
+      g_param_spec_double ("alpha", "Alpha",
+          "Shape weight of the likelihood; colour gets 1 - alpha "
+          "(applies at start)", 0.0, 1.0, def.alpha, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:sigma:
+   *
+   * Standard deviation of the proposal (eq. 5), pixels.
+   */
+  g_object_class_install_property (gobject_class, PROP_SIGMA,
+      g_param_spec_double ("sigma", "Sigma",
+          "Proposal standard deviation in pixels (applies at start)", 0.001,
+          50.0, def.sigma, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:tra:
+   *
+   * Frames a corner may stay without a feature before re-association (Tra).
+   */
+  g_object_class_install_property (gobject_class, PROP_TRA,
+      g_param_spec_int ("tra", "Tra",
+          "Frames a corner coasts before it is re-associated "
+          "(applies at start)", 1, 1000, def.tra, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:patch-radius:
+   *
+   * Radius h of the colour patch around each corner, pixels.
+   */
+  g_object_class_install_property (gobject_class, PROP_PATCH_RADIUS,
+      g_param_spec_double ("patch-radius", "Patch radius",
+          "Radius of each corner's colour histogram patch in pixels "
+          "(applies at start)", 1.0, 64.0, def.patch_radius,
+          TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:resample-threshold:
+   *
+   * Particles are resampled when the estimate's spread passes this many
+   * pixels; 0 resamples every frame.
+   */
+  g_object_class_install_property (gobject_class, PROP_RESAMPLE_THRESHOLD,
+      g_param_spec_double ("resample-threshold", "Resample threshold",
+          "Spread of the estimate in pixels above which particles are "
+          "resampled (applies at start)", 0.0, 1000.0,
+          def.resample_threshold, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:proposal-correction:
+   *
+   * Divide each weight by the proposal density, as the paper's eq. 1
+   * writes. Off by default: measured, it spreads the estimate (see
+   * docs/parameters.md).
+   */
+  g_object_class_install_property (gobject_class, PROP_PROPOSAL_CORRECTION,
+      g_param_spec_boolean ("proposal-correction", "Proposal correction",
+          "Divide weights by the proposal density (applies at start)",
+          def.proposal_correction, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:seed:
+   *
+   * Seed of the tracker's random numbers: the same seed on the same input
+   * gives the same tracks.
+   */
+  g_object_class_install_property (gobject_class, PROP_SEED,
+      g_param_spec_uint64 ("seed", "Seed",
+          "Random seed (applies at start)", 0, G_MAXUINT64, DEFAULT_SEED,
+          TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:max-targets:
+   *
+   * Targets followed at once at most; more are refused with a warning.
+   */
+  g_object_class_install_property (gobject_class, PROP_MAX_TARGETS,
+      g_param_spec_int ("max-targets", "Maximum targets",
+          "Targets followed at once at most (applies at start)", 1, 1024,
+          def.max_targets, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:lost-timeout:
+   *
+   * Consecutive lost frames after which a track is dropped.
+   */
+  g_object_class_install_property (gobject_class, PROP_LOST_TIMEOUT,
+      g_param_spec_int ("lost-timeout", "Lost timeout",
+          "Frames a track may stay lost before it is dropped "
+          "(applies at start)", 0, 100000, def.lost_timeout,
+          TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:max-features:
+   *
+   * KLT features kept at most, for all targets together.
+   */
+  g_object_class_install_property (gobject_class, PROP_MAX_FEATURES,
+      g_param_spec_int ("max-features", "Maximum features",
+          "KLT features kept at most (applies at start)", 1, 100000,
+          def.klt.max_features, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:targets:
+   *
+   * Boxes to start tracking at the first frame, in pixels: "x,y,w,h", boxes
+   * separated by ';', for example "120,80,40,90;300,60,35,80". A string that
+   * does not parse fails the start with an error; a box outside the frame
+   * is ignored with a warning.
+   */
+  g_object_class_install_property (gobject_class, PROP_TARGETS,
+      g_param_spec_string ("targets", "Targets",
+          "Boxes to track from the first frame: \"x,y,w,h\" in pixels, "
+          "separated by ';', e.g. targets=\"120,80,40,90;300,60,35,80\" "
+          "(applies at start; a string that does not parse fails the start)",
+          DEFAULT_TARGETS, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:roi-type:
+   *
+   * The roi_type of the region-of-interest meta written for each track.
+   */
+  g_object_class_install_property (gobject_class, PROP_ROI_TYPE,
+      g_param_spec_string ("roi-type", "ROI type",
+          "roi_type of the GstVideoRegionOfInterestMeta written for each "
+          "live track: id = track id, box clipped to the frame, params "
+          "'cornertrack' (id, state tracking/occluded/lost, confidence, age, "
+          "since-confident, x, y, w, h, corners as [x, y] pairs, "
+          "corner-modes) and 'object_id' (id)", DEFAULT_ROI_TYPE,
+          G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+          GST_PARAM_MUTABLE_PLAYING));
+  /**
+   * GstCornerTrack:post-messages:
+   *
+   * Post a `cornertrack` element message for every frame (see above).
+   */
+  g_object_class_install_property (gobject_class, PROP_POST_MESSAGES,
+      g_param_spec_boolean ("post-messages", "Post messages",
+          "Post an element message 'cornertrack' for every frame with "
+          "timestamp, stream-time, running-time, duration (guint64, ns) and "
+          "tracks (array of 'track' structures: id, x, y, w, h as guint "
+          "pixels, state string, confidence double); and "
+          "'cornertrack-dropped' (id) when a track is dropped",
+          DEFAULT_POST_MESSAGES, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+          GST_PARAM_MUTABLE_PLAYING));
+  /**
+   * GstCornerTrack:init-from-meta:
+   *
+   * When set, every upstream region-of-interest meta of this roi_type that
+   * no live track covers (holds its centre, or overlaps it by a third)
+   * starts a track. Empty or NULL: off.
+   */
+  g_object_class_install_property (gobject_class, PROP_INIT_FROM_META,
+      g_param_spec_string ("init-from-meta", "Start from meta",
+          "Start a track for every upstream GstVideoRegionOfInterestMeta of "
+          "this roi_type (e.g. \"face\" after facedetect) whose box no live "
+          "track covers (empty: off)", DEFAULT_INIT_FROM_META,
+          G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+          GST_PARAM_MUTABLE_PLAYING));
+  /**
+   * GstCornerTrack:stats:
+   *
+   * Counters since start: `frames`, `process-time`, `klt-time` and
+   * `filter-time` (nanoseconds spent in the element, in its KLT pass and in
+   * its particle filters), `targets` (followed or waiting now).
+   */
+  g_object_class_install_property (gobject_class, PROP_STATS,
+      g_param_spec_boxed ("stats", "Statistics",
+          "Frames and processing time since start", GST_TYPE_STRUCTURE,
+          G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
+
+  /**
+   * GstCornerTrack::add-target:
+   * @self: the element
+   * @x: left, pixels
+   * @y: top, pixels
+   * @w: width, pixels
+   * @h: height, pixels
+   *
+   * Starts a track at the next frame. Callable from any thread once the
+   * element has started.
+   *
+   * Returns: the new track id, or 0 when the box was refused (a warning
+   * says why).
+   */
+  signals[SIGNAL_ADD_TARGET] = g_signal_new_class_handler ("add-target",
+      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      G_CALLBACK (gst_corner_track_add_target), NULL, NULL, NULL,
+      G_TYPE_UINT, 4, G_TYPE_DOUBLE, G_TYPE_DOUBLE, G_TYPE_DOUBLE,
+      G_TYPE_DOUBLE);
+  /**
+   * GstCornerTrack::remove-target:
+   * @self: the element
+   * @id: a track id
+   *
+   * Stops a track at once.
+   *
+   * Returns: whether there was such a track.
+   */
+  signals[SIGNAL_REMOVE_TARGET] = g_signal_new_class_handler ("remove-target",
+      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      G_CALLBACK (gst_corner_track_remove_target), NULL, NULL, NULL,
+      G_TYPE_BOOLEAN, 1, G_TYPE_UINT);
+  /**
+   * GstCornerTrack::clear:
+   * @self: the element
+   *
+   * Stops every track. Ids are never reused.
+   */
+  signals[SIGNAL_CLEAR] = g_signal_new_class_handler ("clear",
+      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      G_CALLBACK (gst_corner_track_clear), NULL, NULL, NULL, G_TYPE_NONE, 0);
+  /**
+   * GstCornerTrack::target-dropped:
+   * @self: the element
+   * @id: the track id
+   *
+   * A track was lost for lost-timeout frames (or began wholly outside the
+   * frame) and is no more. Emitted from the streaming thread.
+   */
+  signals[SIGNAL_TARGET_DROPPED] = g_signal_new ("target-dropped",
+      G_TYPE_FROM_CLASS (klass), G_SIGNAL_RUN_LAST, 0, NULL, NULL, NULL,
+      G_TYPE_NONE, 1, G_TYPE_UINT);
+
+  gst_element_class_add_static_pad_template (element_class, &sink_template);
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+  gst_element_class_set_static_metadata (element_class,
+      "Corner-based particle filter tracker", "Filter/Analyzer/Video",
+      "Tracks objects with KLT corners in a particle filter and attaches "
+      "region-of-interest meta", "cornertrack developers");
+
+  trans_class->start = GST_DEBUG_FUNCPTR (gst_corner_track_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR (gst_corner_track_stop);
+  trans_class->sink_event = GST_DEBUG_FUNCPTR (gst_corner_track_sink_event);
+  trans_class->transform_ip = GST_DEBUG_FUNCPTR (gst_corner_track_transform_ip);
+  filter_class->set_info = GST_DEBUG_FUNCPTR (gst_corner_track_set_info);
+
+  GST_DEBUG_CATEGORY_INIT (gst_corner_track_debug, "cornertrack", 0,
+      "corner-based particle filter tracker");
+}
+
+static void
+gst_corner_track_init (GstCornerTrack * self)
+{
+  ct_params_init (&self->params);
+  self->seed = DEFAULT_SEED;
+  self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
+  self->post_messages = DEFAULT_POST_MESSAGES;
+  self->pending = g_array_new (FALSE, FALSE, sizeof (ct_box));
+  g_mutex_init (&self->lock);
+}

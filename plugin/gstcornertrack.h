@@ -1,0 +1,18 @@
+/* cornertrack: the tracker as a GStreamer element. */
+#ifndef GST_CORNER_TRACK_H
+#define GST_CORNER_TRACK_H
+
+#include <gst/video/video.h>
+#include <gst/video/gstvideofilter.h>
+
+G_BEGIN_DECLS
+
+#define GST_TYPE_CORNER_TRACK (gst_corner_track_get_type ())
+G_DECLARE_FINAL_TYPE (GstCornerTrack, gst_corner_track, GST, CORNER_TRACK,
+    GstVideoFilter)
+
+GST_ELEMENT_REGISTER_DECLARE (cornertrack);
+
+G_END_DECLS
+
+#endif

@@ -1,0 +1,141 @@
+#include "gstcornertrackmeta.h"
+
+#include <math.h>
+
+#include <gst/video/video.h>
+
+const gchar *
+gst_corner_track_state_name (ct_track_state state)
+{
+  switch (state) {
+    case CT_TRACK_TRACKING: return "tracking";
+    case CT_TRACK_OCCLUDED: return "occluded";
+    case CT_TRACK_LOST: return "lost";
+  }
+  return "unknown";
+}
+
+const gchar *
+gst_corner_track_mode_name (ct_corner_mode mode)
+{
+  switch (mode) {
+    case CT_MODE_KLT: return "klt";
+    case CT_MODE_AR2: return "ar2";
+    case CT_MODE_REASSOCIATED: return "reassociated";
+    case CT_MODE_OCCLUDED: return "occluded";
+  }
+  return "unknown";
+}
+
+/* The box in whole pixels, clipped to the frame; FALSE when nothing is left. */
+static gboolean
+clip (const ct_box * b, int width, int height, guint * x, guint * y, guint * w,
+    guint * h)
+{
+  double x0 = fmax (floor (b->x + 0.5), 0.0);
+  double y0 = fmax (floor (b->y + 0.5), 0.0);
+  double x1 = fmin (floor (b->x + b->w + 0.5), width);
+  double y1 = fmin (floor (b->y + b->h + 0.5), height);
+  if (!(x1 > x0 && y1 > y0))
+    return FALSE;
+  *x = (guint) x0;
+  *y = (guint) y0;
+  *w = (guint) (x1 - x0);
+  *h = (guint) (y1 - y0);
+  return TRUE;
+}
+
+static void
+append_double (GValue * array, gdouble v)
+{
+  GValue d = G_VALUE_INIT;
+  g_value_init (&d, G_TYPE_DOUBLE);
+  g_value_set_double (&d, v);
+  gst_value_array_append_and_take_value (array, &d);
+}
+
+static GstStructure *
+track_params (const ct_track * t)
+{
+  GValue corners = G_VALUE_INIT, modes = G_VALUE_INIT;
+  g_value_init (&corners, GST_TYPE_ARRAY);
+  g_value_init (&modes, GST_TYPE_ARRAY);
+  for (int i = 0; i < t->n_corners; i++) {
+    GValue pt = G_VALUE_INIT, mode = G_VALUE_INIT;
+    g_value_init (&pt, GST_TYPE_ARRAY);
+    append_double (&pt, t->corners[i].x);
+    append_double (&pt, t->corners[i].y);
+    gst_value_array_append_and_take_value (&corners, &pt);
+    g_value_init (&mode, G_TYPE_STRING);
+    g_value_set_static_string (&mode,
+        gst_corner_track_mode_name (t->corners[i].mode));
+    gst_value_array_append_and_take_value (&modes, &mode);
+  }
+  GstStructure *s = gst_structure_new ("cornertrack",
+      "id", G_TYPE_UINT, t->id,
+      "state", G_TYPE_STRING, gst_corner_track_state_name (t->state),
+      "confidence", G_TYPE_DOUBLE, (gdouble) t->confidence,
+      "age", G_TYPE_INT, t->age,
+      "since-confident", G_TYPE_INT, t->since_confident,
+      "x", G_TYPE_DOUBLE, (gdouble) t->box.x,
+      "y", G_TYPE_DOUBLE, (gdouble) t->box.y,
+      "w", G_TYPE_DOUBLE, (gdouble) t->box.w,
+      "h", G_TYPE_DOUBLE, (gdouble) t->box.h, NULL);
+  gst_structure_take_value (s, "corners", &corners);
+  gst_structure_take_value (s, "corner-modes", &modes);
+  return s;
+}
+
+void
+gst_corner_track_attach_meta (GstBuffer * buffer, const ct_track * tracks,
+    int n_tracks, const gchar * roi_type, int width, int height)
+{
+  for (int k = 0; k < n_tracks; k++) {
+    const ct_track *t = &tracks[k];
+    guint x, y, w, h;
+    if (!clip (&t->box, width, height, &x, &y, &w, &h))
+      continue;
+    GstVideoRegionOfInterestMeta *meta =
+        gst_buffer_add_video_region_of_interest_meta (buffer, roi_type, x, y,
+        w, h);
+    if (meta == NULL)
+      continue;
+    /* id survives elements that copy the meta but drop its params. */
+    meta->id = (gint) t->id;
+    gst_video_region_of_interest_meta_add_param (meta, track_params (t));
+    gst_video_region_of_interest_meta_add_param (meta,
+        gst_structure_new ("object_id", "id", G_TYPE_INT, (gint) t->id,
+            NULL));
+  }
+}
+
+GstStructure *
+gst_corner_track_message_new (const ct_track * tracks, int n_tracks,
+    GstClockTime timestamp, GstClockTime stream_time,
+    GstClockTime running_time, GstClockTime duration, int width, int height)
+{
+  GValue list = G_VALUE_INIT;
+  g_value_init (&list, GST_TYPE_ARRAY);
+  for (int k = 0; k < n_tracks; k++) {
+    const ct_track *t = &tracks[k];
+    guint x, y, w, h;
+    if (!clip (&t->box, width, height, &x, &y, &w, &h))
+      continue;
+    GValue v = G_VALUE_INIT;
+    g_value_init (&v, GST_TYPE_STRUCTURE);
+    g_value_take_boxed (&v, gst_structure_new ("track",
+            "id", G_TYPE_UINT, t->id,
+            "x", G_TYPE_UINT, x, "y", G_TYPE_UINT, y,
+            "w", G_TYPE_UINT, w, "h", G_TYPE_UINT, h,
+            "state", G_TYPE_STRING, gst_corner_track_state_name (t->state),
+            "confidence", G_TYPE_DOUBLE, (gdouble) t->confidence, NULL));
+    gst_value_array_append_and_take_value (&list, &v);
+  }
+  GstStructure *s = gst_structure_new ("cornertrack",
+      "timestamp", G_TYPE_UINT64, timestamp,
+      "stream-time", G_TYPE_UINT64, stream_time,
+      "running-time", G_TYPE_UINT64, running_time,
+      "duration", G_TYPE_UINT64, duration, NULL);
+  gst_structure_take_value (s, "tracks", &list);
+  return s;
+}

@@ -1,0 +1,28 @@
+/* What cornertrack writes for downstream: region-of-interest meta on the
+ * buffer and the per-frame element message. */
+#ifndef GST_CORNER_TRACK_META_H
+#define GST_CORNER_TRACK_META_H
+
+#include <gst/gst.h>
+
+#include "ct-tracker.h"
+
+G_BEGIN_DECLS
+
+const gchar *gst_corner_track_state_name (ct_track_state state);
+const gchar *gst_corner_track_mode_name (ct_corner_mode mode);
+
+/* Adds one GstVideoRegionOfInterestMeta per track whose box, clipped to the
+ * width x height frame, is not empty; buffer must be writable. */
+void gst_corner_track_attach_meta (GstBuffer * buffer, const ct_track * tracks,
+    int n_tracks, const gchar * roi_type, int width, int height);
+
+/* The "cornertrack" element message's structure (documented in the element's
+ * SECTION comment). */
+GstStructure *gst_corner_track_message_new (const ct_track * tracks,
+    int n_tracks, GstClockTime timestamp, GstClockTime stream_time,
+    GstClockTime running_time, GstClockTime duration, int width, int height);
+
+G_END_DECLS
+
+#endif
