@@ -50,6 +50,7 @@ gstvideo_dep = dependency('gstreamer-video-1.0', version : gst_req, required : g
 build_plugin = gst_dep.found() and gstbase_dep.found() and gstvideo_dep.found()
 if build_plugin
   subdir('plugin')
+  subdir('tools')
 endif
 
 check_dep = dependency('check', required : get_option('tests'))

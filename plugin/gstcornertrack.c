@@ -999,4 +999,7 @@ gst_corner_track_init (GstCornerTrack * self)
   self->post_messages = DEFAULT_POST_MESSAGES;
   self->pending = g_array_new (FALSE, FALSE, sizeof (ct_box));
   g_mutex_init (&self->lock);
+  /* GstVideoFilter turns QoS on, which drops late buffers before they reach
+   * us: a tracker must see every frame, and none may leave without meta. */
+  gst_base_transform_set_qos_enabled (GST_BASE_TRANSFORM (self), FALSE);
 }

@@ -17,8 +17,10 @@ packages=(
   # MS-MPEG4 decoder and encoder of the demo clip (libav), gst-launch (tools)
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-libav
   gstreamer1.0-tools
-  # the Python example, through GObject introspection
-  python3-gi gir1.2-gstreamer-1.0 gir1.2-gst-plugins-base-1.0
+  # the Python example, through GObject introspection; python3-gst-1.0 adds
+  # GStreamer's overrides, without which PyGObject cannot read a
+  # GstValueArray such as the tracks of a cornertrack message
+  python3-gi python3-gst-1.0 gir1.2-gstreamer-1.0 gir1.2-gst-plugins-base-1.0
 )
 
 missing=()
