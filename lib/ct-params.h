@@ -27,8 +27,9 @@ typedef struct {
   int n_particles;
   /* Shape weight of eq. 10; beta = 1 - alpha weighs colour. The paper leaves
    * it open; 0.2, because the shape cue counts any observed corner, the
-   * occluder's too: on the synthetic crossing the object behind keeps 2 px
-   * mean error at 0.2 and drifts to 4-5 px at 0.5 (docs/parameters.md).
+   * occluder's too: on the synthetic crossing the object behind keeps about
+   * 2 px mean error at 0.2 and 1.3-3.3 px at 0.5 (bench-params,
+   * docs/parameters.md).
    * [0, 1]. */
   double alpha;
   /* Standard deviation sigma_k(i) of the proposal of eq. 5, px. Open in the

@@ -51,3 +51,7 @@ if build_plugin and gstcheck_dep.found()
     env : plugin_env, suite : 'plugin', depends : gstcornertrack,
     timeout : 300)
 endif
+
+bench_params = executable('bench-params', 'bench-params.c',
+  dependencies : [scene_dep, libm])
+benchmark('params', bench_params, timeout : 1800)
