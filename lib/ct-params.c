@@ -16,6 +16,7 @@ ct_params_init (ct_params *p)
   p->shape_scale = 1.0;
   p->reassoc_radius = 8.0;
   p->reassoc_motion = 0.75;
+  p->motion_ratio = 0.35;
   p->resample_threshold = 2.0;
   p->window_margin = 4.0;
   p->proposal_correction = 0;
@@ -56,6 +57,7 @@ ct_params_validate (const ct_params *p, ct_error *err)
   CHECK_RANGE (shape_scale, 1e-3, 50.0);
   CHECK_RANGE (reassoc_radius, 1e-3, 100.0);
   CHECK_RANGE (reassoc_motion, 1e-3, 100.0);
+  CHECK_RANGE (motion_ratio, 0.0, 1.0);
   CHECK_RANGE (resample_threshold, 0.0, 1000.0);
   CHECK_RANGE (window_margin, 0.0, 100.0);
   CHECK_RANGE (proposal_correction, 0, 1);

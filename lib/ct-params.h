@@ -56,6 +56,12 @@ typedef struct {
    * gives a corner 30 px from the centre, below the slowing of a half
    * covered window. (0, 100]. */
   double reassoc_motion;
+  /* The motion tolerance above grows with the target's speed: it is at least
+   * this fraction of the target's median motion. Limbs move unlike the torso
+   * by a third of a walker's speed (measured on PETS 2009: 0.5 to 2.4 px a
+   * frame against a median of 8); a rigid slow object keeps reassoc_motion.
+   * [0, 1]; 0.35. */
+  double motion_ratio;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
    * the paper; 2.0 px, about twice the per-frame spread a proposal of

@@ -156,6 +156,7 @@ typedef struct {
   uint32_t feature;  /* associated KLT feature id, 0 for none */
   int lost_frames;   /* k - k_lost: frames without an associated feature */
   float vx, vy;      /* last KLT displacement, v_{k-1}(i) T of eq. 5 */
+  bool has_motion;   /* vx, vy were measured (the corner was followed) */
   ct_corner_mode mode;
 } ct_corner_state;
 
@@ -246,6 +247,6 @@ ct_box ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
 
 /* Fewer corners than this followed by KLT and the box coasts on its own last
  * velocity instead (an AR(2) on the box, as eq. 5 does for one corner). */
-#define CT_BOX_MIN_FOLLOWED 3
+#define CT_BOX_MIN_FOLLOWED 1
 
 #endif

@@ -253,10 +253,10 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
  * corner should be and moving like the target. */
 static const ct_klt_feature *
 find_similar (const ct_target *tg, int n, const ct_observation *obs,
-    const ct_step_ctx *ctx, ct_pt predicted, float mvx, float mvy)
+    const ct_step_ctx *ctx, ct_pt predicted, float mvx, float mvy,
+    double tol2)
 {
   double r = ctx->p->reassoc_radius * ctx->p->sigma, best = r * r;
-  double tol2 = ctx->p->reassoc_motion * ctx->p->reassoc_motion;
   const ct_klt_feature *pick = NULL;
   for (int j = 0; j < obs->n_feats; j++) {
     const ct_klt_feature *f = &obs->feats[j];
@@ -279,9 +279,9 @@ find_similar (const ct_target *tg, int n, const ct_observation *obs,
  * the other corners, so that the state keeps covering the object. */
 static const ct_klt_feature *
 find_in_box (const ct_target *tg, int n, int self, const ct_observation *obs,
-    const ct_step_ctx *ctx, float mvx, float mvy)
+    const ct_step_ctx *ctx, float mvx, float mvy, double tol2)
 {
-  double best = -1.0, tol2 = ctx->p->reassoc_motion * ctx->p->reassoc_motion;
+  double best = -1.0;
   const ct_klt_feature *pick = NULL;
   for (int j = 0; j < obs->n_feats; j++) {
     const ct_klt_feature *f = &obs->feats[j];
@@ -360,7 +360,8 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
   }
   double mvx = followed > 0 ? ct_median (mdx, followed) : tg->box_vx;
   double mvy = followed > 0 ? ct_median (mdy, followed) : tg->box_vy;
-  double tol2 = p->reassoc_motion * p->reassoc_motion;
+  double tol = fmax (p->reassoc_motion, p->motion_ratio * hypot (mvx, mvy));
+  double tol2 = tol * tol;
   /* A target whose box centre has left the image re-associates nothing: the
    * features left in its box belong to the background it left. */
   float bcx = tg->box.x + tg->box.w / 2, bcy = tg->box.y + tg->box.h / 2;
@@ -391,6 +392,7 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
     if (f && f->status == CT_FEATURE_TRACKED && agrees) {
       cs->vx = f->dx;
       cs->vy = f->dy;
+      cs->has_motion = true;
       cs->lost_frames = 0;
       cs->mode = CT_MODE_KLT;
       set_proposal (pr, CT_CASE_KLT, f->dx, f->dy, var);
@@ -398,19 +400,28 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
     }
     cs->feature = 0;
     cs->lost_frames++;
+    /* A corner lost before it was ever followed has no last motion of its
+     * own (the paper's v is undefined): it takes the target's. */
+    if (!cs->has_motion) {
+      cs->vx = (float) mvx;
+      cs->vy = (float) mvy;
+    }
     const ct_klt_feature *s = NULL;
     if (cs->lost_frames >= p->tra && !off_frame) {
       ct_pt predicted = { tg->est[i].x + (float) mvx,
         tg->est[i].y + (float) mvy };
-      s = find_similar (tg, n, obs, ctx, predicted, (float) mvx, (float) mvy);
+      s = find_similar (tg, n, obs, ctx, predicted, (float) mvx, (float) mvy,
+          tol2);
       if (s == NULL && cs->lost_frames >= 2 * p->tra)
-        s = find_in_box (tg, n, i, obs, ctx, (float) mvx, (float) mvy);
+        s = find_in_box (tg, n, i, obs, ctx, (float) mvx, (float) mvy,
+            tol2);
     }
     if (s != NULL) {
       cs->feature = s->id;
       cs->lost_frames = 0;
       cs->vx = s->dx;
       cs->vy = s->dy;
+      cs->has_motion = s->status == CT_FEATURE_TRACKED;
       cs->mode = CT_MODE_REASSOCIATED;
       set_proposal (pr, CT_CASE_FEATURE, s->x, s->y, var);
     } else {

@@ -39,6 +39,7 @@ setup (void)
     tg.est[i].y = 100.0f + 20.0f * (i / 2);
     tg.cs[i].feature = 10 + i;
     tg.cs[i].vx = 2.0f;
+    tg.cs[i].has_motion = true;
     tg.cs[i].lost_frames = 0;
   }
   ct_box b = { 90, 90, 40, 40 };
@@ -224,6 +225,43 @@ START_TEST (test_distractor_motion_is_a_failure)
 }
 END_TEST
 
+START_TEST (test_tolerance_grows_with_speed)
+{
+  /* A walker at 8 px a frame whose limb moves 2 px unlike the torso: within
+   * 0.35 of the speed, so still followed; 4 px off is a distractor. */
+  ct_klt_feature f[4];
+  for (int i = 0; i < 4; i++)
+    f[i] = feat (10 + i, tg.est[i].x - 8, tg.est[i].y, -8, 0,
+        CT_FEATURE_TRACKED);
+  f[1].dx = -10.0f;
+  f[2].dx = -12.0f;
+  ct_observation obs = observe (f, 4);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[1].kase, CT_CASE_KLT);
+  ck_assert_int_eq (tg.prop[2].kase, CT_CASE_AR2);
+}
+END_TEST
+
+START_TEST (test_corner_without_history_takes_target_motion)
+{
+  /* Corner 0 was never followed (no motion of its own) and its feature is
+   * lost: it coasts with the target's median motion, not with zero. */
+  for (int i = 0; i < N_CORNERS; i++)
+    tg.cs[i].has_motion = i != 0;
+  tg.cs[0].vx = 0.0f;
+  ct_klt_feature f[4];
+  f[0] = feat (10, tg.est[0].x, tg.est[0].y, 0, 0, CT_FEATURE_LOST);
+  for (int i = 1; i < 4; i++)
+    f[i] = feat (10 + i, tg.est[i].x + 3, tg.est[i].y + 1, 3, 1,
+        CT_FEATURE_TRACKED);
+  ct_observation obs = observe (f, 4);
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
+  ck_assert_float_eq (tg.prop[0].mx, 3.0f);
+  ck_assert_float_eq (tg.prop[0].my, 1.0f);
+}
+END_TEST
+
 static Suite *
 proposal_suite (void)
 {
@@ -237,6 +275,8 @@ proposal_suite (void)
   tcase_add_test (tc, test_no_reassociation_in_occlusion);
   tcase_add_test (tc, test_feature_in_box_after_long_loss);
   tcase_add_test (tc, test_distractor_motion_is_a_failure);
+  tcase_add_test (tc, test_tolerance_grows_with_speed);
+  tcase_add_test (tc, test_corner_without_history_takes_target_motion);
   suite_add_tcase (s, tc);
   return s;
 }
