@@ -227,14 +227,15 @@ END_TEST
 
 START_TEST (test_tolerance_grows_with_speed)
 {
-  /* A walker at 8 px a frame whose limb moves 2 px unlike the torso: within
-   * 0.35 of the speed, so still followed; 4 px off is a distractor. */
+  /* A walker at about 9 px a frame (median of -8, -8, -10, -14): a limb 1 to
+   * 2 px off is within 0.35 of the speed and followed; 5 px off is a
+   * distractor. */
   ct_klt_feature f[4];
   for (int i = 0; i < 4; i++)
     f[i] = feat (10 + i, tg.est[i].x - 8, tg.est[i].y, -8, 0,
         CT_FEATURE_TRACKED);
   f[1].dx = -10.0f;
-  f[2].dx = -12.0f;
+  f[2].dx = -14.0f;
   ct_observation obs = observe (f, 4);
   ct_target_choose_proposals (&tg, &obs, &ctx);
   ck_assert_int_eq (tg.prop[1].kase, CT_CASE_KLT);
