@@ -21,6 +21,9 @@ packages=(
   # GStreamer's overrides, without which PyGObject cannot read a
   # GstValueArray such as the tracks of a cornertrack message
   python3-gi python3-gst-1.0 gir1.2-gstreamer-1.0 gir1.2-gst-plugins-base-1.0
+  # the accuracy suite's scoring: Debian's numeric stack under a venv that
+  # adds py-motmetrics and GOT-10k's OTB metrics from PyPI
+  python3-venv python3-numpy python3-pandas python3-scipy python3-shapely
 )
 
 missing=()
@@ -35,6 +38,14 @@ if ((${#missing[@]})); then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
     "${missing[@]}"
+fi
+
+# Scoring packages Debian lacks, in a venv that sees Debian's own.
+if ! build/venv/bin/python -c 'import motmetrics, got10k.utils.metrics' 2>/dev/null; then
+  mkdir -p build
+  /usr/bin/python3 -m venv --system-site-packages build/venv
+  build/venv/bin/pip install -q motmetrics==1.4.0 xmltodict==0.13.0
+  build/venv/bin/pip install -q --no-deps got10k==0.1.3
 fi
 
 # CI builds with warnings as errors; a user's newer compiler need not.

@@ -55,3 +55,19 @@ endif
 bench_params = executable('bench-params', 'bench-params.c',
   dependencies : [scene_dep, libm])
 benchmark('params', bench_params, timeout : 1800)
+
+# Real sequences from ../shared/data (the test skips without it), scored in
+# the venv scripts/setup.sh makes before it configures the build.
+venv_python = find_program(meson.project_build_root() / 'venv' / 'bin' / 'python',
+  required : false)
+if build_plugin and venv_python.found()
+  test('accuracy', venv_python,
+    args : [meson.current_source_dir() / 'accuracy.py',
+      cornertrack_eval.full_path(), plugin_build_dir,
+      meson.current_build_dir() / 'accuracy'],
+    env : ['CT_DATA=' + meson.project_source_root() / '..' / 'shared' / 'data'],
+    suite : 'accuracy', depends : [cornertrack_eval, gstcornertrack],
+    timeout : 600)
+elif build_plugin
+  message('no build/venv: the accuracy suite needs scripts/setup.sh')
+endif
