@@ -39,13 +39,15 @@ benchmark('klt', bench_klt, timeout : 1800)
 
 gstcheck_dep = dependency('gstreamer-check-1.0', version : gst_req,
   required : false)
-if build_plugin and gstcheck_dep.found()
+if build_plugin
   # Our plugin from the build tree, the system's for everything else, and a
   # registry of the tests' own.
   plugin_env = environment()
   plugin_env.set('GST_PLUGIN_PATH_1_0', plugin_build_dir)
   plugin_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', gst_dep.get_variable('pluginsdir'))
   plugin_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'registry.dat')
+endif
+if build_plugin and gstcheck_dep.found()
   test('element', executable('test-element', 'test-element.c',
       dependencies : [scene_dep, gstcheck_dep, gstvideo_dep, libm]),
     env : plugin_env, suite : 'plugin', depends : gstcornertrack,
@@ -55,6 +57,16 @@ endif
 bench_params = executable('bench-params', 'bench-params.c',
   dependencies : [scene_dep, libm])
 benchmark('params', bench_params, timeout : 1800)
+
+if build_plugin
+  test('eval-cli', find_program('python3'),
+    args : [meson.current_source_dir() / 'test-eval-cli.py',
+      cornertrack_eval.full_path(),
+      meson.project_source_root() / 'data' / 'pets09-s2l1-first200.avi',
+      meson.current_build_dir() / 'eval-cli'],
+    env : plugin_env, suite : 'plugin',
+    depends : [cornertrack_eval, gstcornertrack], timeout : 300)
+endif
 
 # Real sequences from ../shared/data (the test skips without it), scored in
 # the venv scripts/setup.sh makes before it configures the build.

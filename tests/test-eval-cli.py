@@ -1,0 +1,93 @@
+"""cornertrack-eval on the repository's demo clip: good runs write
+MOTChallenge rows with the init file's ids; bad input gives a clear message
+and a non-zero exit, never a crash.
+
+    test-eval-cli.py EVAL_BINARY CLIP WORKDIR
+"""
+import os
+import subprocess
+import sys
+
+binary, clip, work = sys.argv[1:4]
+os.makedirs(work, exist_ok=True)
+failures = []
+
+
+def write(name, text):
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def run(*args):
+    r = subprocess.run([binary, *args], capture_output=True, text=True,
+                       timeout=120)
+    return r.returncode, r.stdout + r.stderr
+
+
+def expect(what, rc, out, code_ok, text):
+    ok = code_ok(rc) and text in out and rc >= 0
+    print(f"{'ok' if ok else 'FAIL'}: {what} (exit {rc})")
+    if not ok:
+        print(out)
+        failures.append(what)
+
+
+out = os.path.join(work, "tracks.txt")
+mot = write("init.txt", "1,9,499,158,31.03,75.17,1,-1,-1,-1\n"
+            "1,15,258,219,32.913,88.702,1,-1,-1,-1\n"
+            "3,19,633,242,42.338,81.074,1,-1,-1,-1\n"
+            "4,9,497,158,31,75,1,-1,-1,-1\n")
+rc, text = run("--input", clip, "--init", mot, "--output", out, "--to", "6")
+expect("MOT init runs", rc, text, lambda c: c == 0, "frames 6")
+rows = [line.split(",") for line in open(out)]
+ids = {int(r[1]) for r in rows}
+frames = {int(r[0]) for r in rows}
+if not (ids <= {9, 15, 19} and 9 in ids and all(len(r) == 10 for r in rows)
+        and min(frames) == 1 and max(frames) <= 6
+        and all(int(r[0]) >= 3 for r in rows if int(r[1]) == 19)):
+    failures.append("rows")
+    print("FAIL: rows", rows[:5])
+else:
+    print(f"ok: {len(rows)} rows, ids {sorted(ids)}")
+
+otb = write("otb.txt", "499,158,31,75\n497,158,31,75\n")
+rc, text = run("--input", clip, "--init", otb, "--output", out, "--from",
+               "3", "--to", "5")
+expect("OTB init from frame 3", rc, text, lambda c: c == 0, "frames 3")
+first = min(int(line.split(",")[0]) for line in open(out))
+if first != 3:
+    failures.append("OTB first frame")
+    print("FAIL: OTB first frame", first)
+
+cases = [
+    ("missing input", ["--input", os.path.join(work, "nope.avi"), "--init",
+                       mot, "--output", out], "no such file"),
+    ("missing init", ["--input", clip, "--init", os.path.join(work, "no.txt"),
+                      "--output", out], "no.txt"),
+    ("malformed row", ["--input", clip, "--init",
+                       write("bad.txt", "1,2,3,4,5,6\n2,1,abc,4,5,6\n"),
+                       "--output", out], "bad.txt:2"),
+    ("id twice in a frame", ["--input", clip, "--init",
+                             write("twice.txt", "1,7,10,10,20,20\n"
+                                   "1,7,30,30,20,20\n"), "--output", out],
+     "appears twice"),
+    ("box outside the frame", ["--input", clip, "--init",
+                               write("out.txt", "1,1,5000,5000,20,20\n"),
+                               "--output", out], "outside"),
+    ("box without area", ["--input", clip, "--init",
+                          write("zero.txt", "1,1,10,10,0,20\n"),
+                          "--output", out], "no area"),
+    ("unknown property", ["--input", clip, "--init", mot, "--output", out,
+                          "--prop", "no-such=1"], "no-such"),
+    ("missing arguments", ["--input", clip], "required"),
+    ("bad frame range", ["--input", clip, "--init", mot, "--output", out,
+                         "--from", "5", "--to", "2"], "range"),
+]
+for what, args, text_expected in cases:
+    rc, text = run(*args)
+    expect(what, rc, text, lambda c: c > 0, text_expected)
+
+print(f"eval-cli: {len(failures)} failed")
+sys.exit(1 if failures else 0)
