@@ -140,22 +140,31 @@ ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
   return out;
 }
 
-static void
-fill_bins_around (const ct_observation *obs, const ct_pt *pts, size_t n_pts,
-    float h)
+static ct_box
+bounds_of (const ct_pt *pts, size_t n, float margin)
 {
   float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (size_t i = 0; i < n_pts; i++) {
+  for (size_t i = 0; i < n; i++) {
     x0 = fminf (x0, pts[i].x);
     y0 = fminf (y0, pts[i].y);
     x1 = fmaxf (x1, pts[i].x);
     y1 = fmaxf (y1, pts[i].y);
   }
-  if (!(x0 <= x1 && y0 <= y1))
+  ct_box b = { x0 - margin, y0 - margin, x1 - x0 + 2 * margin,
+    y1 - y0 + 2 * margin };
+  return b;
+}
+
+static void
+fill_bins_around (const ct_observation *obs, const ct_pt *pts, size_t n_pts,
+    float h)
+{
+  ct_box b = bounds_of (pts, n_pts, h);
+  if (!(b.w >= 0 && b.h >= 0))
     return;
-  ct_binmap_fill (obs->map, obs->frame, (int) floorf (x0 - h) - 1,
-      (int) floorf (y0 - h) - 1, (int) ceilf (x1 + h) + 2,
-      (int) ceilf (y1 + h) + 2);
+  ct_binmap_fill (obs->map, obs->frame, (int) floorf (b.x) - 1,
+      (int) floorf (b.y) - 1, (int) ceilf (b.x + b.w) + 2,
+      (int) ceilf (b.y + b.h) + 2);
 }
 
 /* The colour reference H*_k: each corner's patch histogram at the estimate.
@@ -446,21 +455,6 @@ gather_observed (const ct_observation *obs, ct_step_ctx *ctx, ct_box reach)
     }
   }
   return count;
-}
-
-static ct_box
-bounds_of (const ct_pt *pts, size_t n, float margin)
-{
-  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (size_t i = 0; i < n; i++) {
-    x0 = fminf (x0, pts[i].x);
-    y0 = fminf (y0, pts[i].y);
-    x1 = fmaxf (x1, pts[i].x);
-    y1 = fmaxf (y1, pts[i].y);
-  }
-  ct_box b = { x0 - margin, y0 - margin, x1 - x0 + 2 * margin,
-    y1 - y0 + 2 * margin };
-  return b;
 }
 
 /* Eq. 1 in the log domain for every drawn particle; the drawn states are in

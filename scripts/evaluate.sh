@@ -6,18 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-# The peers: OpenCV 4.6 with its contrib trackers, cvtracker, plots.
-peers=(python3-opencv python3-matplotlib gstreamer1.0-opencv)
-missing=()
-for p in "${peers[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' \
-    || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-    "${missing[@]}"
-fi
+source scripts/packages.sh
+# The peers: OpenCV 4.6 with its contrib trackers, cvtracker, and the plots.
+install_missing python3-opencv python3-matplotlib gstreamer1.0-opencv
 build/venv/bin/python scripts/evaluate.py "$@"

@@ -3,6 +3,7 @@
 # tests and demo use, then configures and builds build/. Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/packages.sh
 
 packages=(
   # build
@@ -26,19 +27,7 @@ packages=(
   python3-venv python3-numpy python3-pandas python3-scipy python3-shapely
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' \
-    || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
-    "${missing[@]}"
-fi
+install_missing "${packages[@]}"
 
 # Scoring packages Debian lacks, in a venv that sees Debian's own.
 if ! build/venv/bin/python -c 'import motmetrics, got10k.utils.metrics' 2>/dev/null; then

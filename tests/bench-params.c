@@ -7,20 +7,6 @@
 
 #include "scene.h"
 
-static scene *
-single (float vx, float vy, float scale_rate, float rot_rate, float shake)
-{
-  scene *s = scene_new (352, 288, 7);
-  scene_object o = { 90, 140, vx, vy, 60, 50, scale_rate, rot_rate, 11 };
-  if (scale_rate != 1.0f || rot_rate != 0.0f) {
-    o.x0 = 176;
-    o.y0 = 144;
-  }
-  scene_add_object (s, &o);
-  scene_set_shake (s, shake);
-  return s;
-}
-
 int
 main (void)
 {
@@ -34,10 +20,10 @@ main (void)
       ct_params_init (&p);
       p.alpha = alphas[a];
       p.reassoc_motion = tols[t];
-      scene *sc[4] = { single (1.5f, 0.3f, 1, 0, 0),
-        single (0, 0, powf (2, 1 / 99.f), 0, 0),
-        single (0.3f, 0, 1, (float) M_PI / 2 / 99, 0),
-        single (1.5f, 0.3f, 1, 0, 5)
+      scene *sc[4] = { scene_single (1.5f, 0.3f, 1, 0, 0),
+        scene_single (0, 0, powf (2, 1 / 99.f), 0, 0),
+        scene_single (0.3f, 0, 1, (float) M_PI / 2 / 99, 0),
+        scene_single (1.5f, 0.3f, 1, 0, 5)
       };
       scene_result r[4];
       for (int k = 0; k < 4; k++) {
@@ -45,11 +31,7 @@ main (void)
           return 1;
         scene_free (sc[k]);
       }
-      scene *s = scene_new (352, 288, 9);
-      scene_object oa = { 76, 130, 1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 21 };
-      scene_object ob = { 276, 155, -1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 22 };
-      scene_add_object (s, &oa);
-      scene_add_object (s, &ob);
+      scene *s = scene_crossing ();
       char ca[64] = "", cb[64] = "";
       for (int seed = 1; seed <= 3; seed++) {
         scene_result c[2];

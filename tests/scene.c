@@ -303,3 +303,29 @@ scene_run (scene *s, const ct_params *p, uint64_t seed, int n_frames,
   ct_tracker_free (t);
   return 0;
 }
+
+scene *
+scene_single (float vx, float vy, float scale_rate, float rot_rate,
+    float shake)
+{
+  scene *s = scene_new (352, 288, 7);
+  scene_object o = { 90, 140, vx, vy, 60, 50, scale_rate, rot_rate, 11 };
+  if (scale_rate != 1.0f || rot_rate != 0.0f) {
+    o.x0 = 176;
+    o.y0 = 144;
+  }
+  scene_add_object (s, &o);
+  scene_set_shake (s, shake);
+  return s;
+}
+
+scene *
+scene_crossing (void)
+{
+  scene *s = scene_new (352, 288, 9);
+  scene_object a = { 76, 130, 1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 21 };
+  scene_object b = { 276, 155, -1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 22 };
+  scene_add_object (s, &a);
+  scene_add_object (s, &b);
+  return s;
+}

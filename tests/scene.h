@@ -38,6 +38,15 @@ ct_box scene_truth (const scene *s, int i, int f);
 ct_frame scene_frame (const scene *s);
 ct_gray_view scene_gray (const scene *s);
 
+/* The scenes the tests and benchmarks share, at 352x288. One 60x50 textured
+ * object moving by (vx, vy) a frame, scaling and turning by the given rates
+ * (then starting at the centre), under camera shake; and the crossing: B
+ * passes in front of A, offset by half A's height, covering a quarter to a
+ * half of A from frame 57 to 77. */
+scene *scene_single (float vx, float vy, float scale_rate, float rot_rate,
+    float shake);
+scene *scene_crossing (void);
+
 /* Smooth noise in [0, 1) at real coordinates (u, v), for the KLT tests. */
 float scene_noise (uint32_t seed, float u, float v, float cell);
 

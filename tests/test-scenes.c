@@ -25,23 +25,9 @@ run_one (scene *s, const ct_params *p, int frames, const char *what)
   return r[0];
 }
 
-static scene *
-single (float vx, float vy, float scale_rate, float rot_rate, float shake)
-{
-  scene *s = scene_new (352, 288, 7);
-  scene_object o = { 90, 140, vx, vy, 60, 50, scale_rate, rot_rate, 11 };
-  if (scale_rate != 1.0f || rot_rate != 0.0f) {
-    o.x0 = 176;
-    o.y0 = 144;
-  }
-  scene_add_object (s, &o);
-  scene_set_shake (s, shake);
-  return s;
-}
-
 START_TEST (test_translation)
 {
-  scene *s = single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
+  scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
   ct_params p = defaults ();
   scene_result r = run_one (s, &p, 100, "translation");
   ck_assert_int_eq (r.frames_listed, 100);
@@ -52,7 +38,7 @@ END_TEST
 
 START_TEST (test_scale_2x)
 {
-  scene *s = single (0.0f, 0.0f, powf (2.0f, 1.0f / 99.0f), 0.0f, 0.0f);
+  scene *s = scene_single (0.0f, 0.0f, powf (2.0f, 1.0f / 99.0f), 0.0f, 0.0f);
   ct_params p = defaults ();
   scene_result r = run_one (s, &p, 100, "scale 2x");
   ck_assert_float_ge (r.final_iou, 0.7f);
@@ -62,7 +48,7 @@ END_TEST
 
 START_TEST (test_rotation_90)
 {
-  scene *s = single (0.3f, 0.0f, 1.0f, (float) M_PI / 2 / 99, 0.0f);
+  scene *s = scene_single (0.3f, 0.0f, 1.0f, (float) M_PI / 2 / 99, 0.0f);
   ct_params p = defaults ();
   scene_result r = run_one (s, &p, 100, "rotation 90 deg");
   /* Still on target: centre inside the object, most of the box shared. */
@@ -75,7 +61,7 @@ END_TEST
 
 START_TEST (test_camera_shake)
 {
-  scene *s = single (1.5f, 0.3f, 1.0f, 0.0f, 5.0f);
+  scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 5.0f);
   ct_params p = defaults ();
   scene_result r = run_one (s, &p, 100, "camera shake 5 px");
   ck_assert_int_eq (r.frames_listed, 100);
@@ -86,14 +72,7 @@ END_TEST
 
 START_TEST (test_crossing)
 {
-  /* B passes in front of A, offset by half A's height: their centres are
-   * within 30 px in x, so that B covers a quarter to a half of A, from frame
-   * 57 to 77, and part of it from 47 to 87. */
-  scene *s = scene_new (352, 288, 9);
-  scene_object a = { 76, 130, 1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 21 };
-  scene_object b = { 276, 155, -1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 22 };
-  scene_add_object (s, &a);
-  scene_add_object (s, &b);
+  scene *s = scene_crossing ();
   ct_params p = defaults ();
   for (uint64_t seed = 1; seed <= 3; seed++) {
     scene_result r[2];
@@ -133,7 +112,7 @@ END_TEST
 
 START_TEST (test_determinism)
 {
-  scene *s = single (1.5f, 0.3f, 1.0f, 0.02f, 2.0f);
+  scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.02f, 2.0f);
   ct_params p = defaults ();
   ct_rng ra, rb, rc;
   ct_rng_seed (&ra, 5);
@@ -183,7 +162,7 @@ START_TEST (test_effect_proposal_correction)
   /* Dividing by q (eq. 1) favours the particles the proposal made least
    * likely; on a plain translation it spreads the estimate. Measured, not
    * assumed: docs/parameters.md reports the figures. */
-  scene *s = single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
+  scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
   ct_params p = defaults ();
   p.proposal_correction = 0;
   scene_result off = run_one (s, &p, 100, "proposal correction off");
@@ -196,7 +175,7 @@ END_TEST
 
 START_TEST (test_effect_resample_threshold)
 {
-  scene *s = single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
+  scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
   ct_params p = defaults ();
   double errors[3];
   double thresholds[3] = { 0.0, 2.0, 1000.0 };
@@ -218,7 +197,7 @@ END_TEST
 START_TEST (test_effect_alpha)
 {
   /* Shape alone, colour alone and the mix all follow a textured object. */
-  scene *s = single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
+  scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
   ct_params p = defaults ();
   double alphas[3] = { 0.0, 0.5, 1.0 };
   for (int i = 0; i < 3; i++) {
