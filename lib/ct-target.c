@@ -605,12 +605,10 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
       tg->logw[m] = log (tg->w[m]);
 
   fill_bins_around (obs, tg->est, (size_t) n, h);
-  double colour = 0.0;
-  int n_vis = 0;
   for (int i = 0; i < n; i++)
     tg->visible[i] = tg->cs[i].mode != CT_MODE_OCCLUDED;
-  colour = ct_colour_likelihood (obs->map, tg->est, tg->visible, n, h, tg->ref,
-      ctx->hist, &n_vis);
+  double colour = ct_colour_likelihood (obs->map, tg->est, tg->visible, n, h,
+      tg->ref, ctx->hist, NULL);
   update_reference (tg, obs, n, h);
 
   /* The box follows the corners that KLT followed this frame; the others
