@@ -62,8 +62,12 @@ if get_option('examples').allowed() and build_plugin
   subdir('examples')
 endif
 
+# GStreamer's plugin scanner is another process without the sanitizer
+# runtime: under asan the tests load plugins themselves.
 add_test_setup('asan',
-  env : ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
+  env : ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0',
+    'LSAN_OPTIONS=suppressions=' + meson.project_source_root() / 'tests' / 'lsan.supp',
+    'GST_REGISTRY_FORK=no',
     'UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1',
     'CK_FORK=no', 'CK_DEFAULT_TIMEOUT=600'],
   timeout_multiplier : 4)

@@ -10,9 +10,10 @@ if get_option('tests').allowed()
   example_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'registry.dat')
   test('example-c', track_file, args : [demo_clip, '498,157,31,75', '20'],
     env : example_env, suite : 'plugin', depends : gstcornertrack)
-  # Debian's python3 carries GI; another one first on PATH may not.
+  # Debian's python3 carries GI; another one first on PATH may not. An
+  # interpreter without the sanitizer runtime cannot load a sanitized plugin.
   gi_python = find_program('/usr/bin/python3', 'python3', required : false)
-  if gi_python.found()
+  if gi_python.found() and get_option('b_sanitize') == 'none'
     test('example-python', gi_python,
       args : [meson.current_source_dir() / 'track_file.py', demo_clip,
         '498,157,31,75', '20'],

@@ -88,8 +88,9 @@ main (int argc, char **argv)
   GstElement *pipeline = gst_parse_launch (desc, &err);
   g_free (desc);
   g_free (location);
-  if (pipeline == NULL) {
-    g_printerr ("error: %s\n", err->message);
+  /* A missing element still gives a partial pipeline, with an error. */
+  if (pipeline == NULL || err != NULL) {
+    g_printerr ("error: %s\n", err ? err->message : "no pipeline");
     return 1;
   }
   GstElement *tracker = gst_bin_get_by_name (GST_BIN (pipeline), "tracker");

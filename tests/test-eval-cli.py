@@ -20,9 +20,9 @@ def write(name, text):
     return path
 
 
-def run(*args):
+def run(*args, env=None):
     r = subprocess.run([binary, *args], capture_output=True, text=True,
-                       timeout=120)
+                       timeout=120, env=env)
     return r.returncode, r.stdout + r.stderr
 
 
@@ -88,6 +88,12 @@ cases = [
 for what, args, text_expected in cases:
     rc, text = run(*args)
     expect(what, rc, text, lambda c: c > 0, text_expected)
+
+# Without the plugin: a message that says where to look.
+bare = dict(os.environ, GST_PLUGIN_PATH_1_0=work, GST_PLUGIN_PATH=work,
+            GST_REGISTRY_1_0=os.path.join(work, "bare-registry.dat"))
+rc, text = run("--input", clip, "--init", mot, "--output", out, env=bare)
+expect("plugin missing", rc, text, lambda c: c > 0, "GST_PLUGIN_PATH")
 
 print(f"eval-cli: {len(failures)} failed")
 sys.exit(1 if failures else 0)

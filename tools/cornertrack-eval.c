@@ -234,34 +234,36 @@ main (int argc, char **argv)
   g_option_context_add_main_entries (ctx, entries, NULL);
   g_option_context_add_group (ctx, gst_init_get_option_group ());
   GError *err = NULL;
-  if (!g_option_context_parse (ctx, &argc, &argv, &err)) {
-    fprintf (stderr, "cornertrack-eval: %s\n", err->message);
-    return 2;
-  }
+  eval ev = { 0 };
+  int rc = 2;
+  gboolean parsed = g_option_context_parse (ctx, &argc, &argv, &err);
   g_option_context_free (ctx);
+  if (!parsed) {
+    fprintf (stderr, "cornertrack-eval: %s\n", err->message);
+    goto out;
+  }
   if (input == NULL || init_path == NULL || output == NULL) {
     fprintf (stderr, "cornertrack-eval: --input, --init and --output are "
         "required (see --help)\n");
-    return 2;
+    goto out;
   }
   if (from < 1 || (to > 0 && to < from)) {
     fprintf (stderr, "cornertrack-eval: bad frame range %d..%d\n", from, to);
-    return 2;
+    goto out;
   }
 
-  eval ev = { 0 };
   ev.from = from;
   ev.to = to;
   ev.keep_lost = keep_lost;
   ev.init = ct_eval_read_init (init_path, from, to, &err);
   if (ev.init == NULL) {
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
-    return 2;
+    goto out;
   }
   gchar *src = source_description (input, from, &err);
   if (src == NULL) {
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
-    return 2;
+    goto out;
   }
   /* An image sequence starts at --from already. */
   if (strchr (input, '%') != NULL) {
@@ -279,26 +281,34 @@ main (int argc, char **argv)
   g_free (sink);
   ev.pipeline = gst_parse_launch (desc, &err);
   g_free (desc);
-  if (ev.pipeline == NULL) {
-    fprintf (stderr, "cornertrack-eval: %s\n", err->message);
-    return 1;
+  /* A missing element still gives a partial pipeline, with an error. */
+  if (ev.pipeline == NULL || err != NULL) {
+    fprintf (stderr, "cornertrack-eval: %s%s\n", err ? err->message : "",
+        err && g_error_matches (err, GST_PARSE_ERROR,
+            GST_PARSE_ERROR_NO_SUCH_ELEMENT)
+        ? " (is the cornertrack plugin on GST_PLUGIN_PATH?)" : "");
+    rc = 1;
+    goto out;
   }
   ev.tracker = gst_bin_get_by_name (GST_BIN (ev.pipeline), "ct");
   for (int i = 0; props != NULL && props[i] != NULL; i++) {
     gchar **kv = g_strsplit (props[i], "=", 2);
-    if (kv[1] == NULL || g_object_class_find_property (G_OBJECT_GET_CLASS
-            (ev.tracker), kv[0]) == NULL) {
+    gboolean known = kv[1] != NULL && g_object_class_find_property
+        (G_OBJECT_GET_CLASS (ev.tracker), kv[0]) != NULL;
+    if (known)
+      gst_util_set_object_arg (G_OBJECT (ev.tracker), kv[0], kv[1]);
+    g_strfreev (kv);
+    if (!known) {
       fprintf (stderr, "cornertrack-eval: --prop %s: no such cornertrack "
           "property or no value\n", props[i]);
-      return 2;
+      goto out;
     }
-    gst_util_set_object_arg (G_OBJECT (ev.tracker), kv[0], kv[1]);
-    g_strfreev (kv);
   }
   ev.out = fopen (output, "w");
   if (ev.out == NULL) {
     fprintf (stderr, "cornertrack-eval: cannot write %s\n", output);
-    return 1;
+    rc = 1;
+    goto out;
   }
   ev.ids = g_hash_table_new (NULL, NULL);
   ev.loop = g_main_loop_new (NULL, FALSE);
@@ -342,18 +352,26 @@ main (int argc, char **argv)
         frames ? klt / 1e6 / frames : 0.0,
         frames ? filter / 1e6 / frames : 0.0, ev.written, output);
   }
-  int rc = ev.failed ? 1 : 0;
+  rc = ev.failed ? 1 : 0;
   if (!ev.failed && frames == 0) {
     fprintf (stderr, "cornertrack-eval: no frame was tracked\n");
     rc = 1;
   }
   gst_bus_remove_watch (bus);
   gst_object_unref (bus);
-  gst_object_unref (ev.tracker);
-  gst_object_unref (ev.pipeline);
-  g_main_loop_unref (ev.loop);
-  g_hash_table_destroy (ev.ids);
-  g_array_free (ev.init, TRUE);
+
+out:
+  if (ev.tracker != NULL)
+    gst_object_unref (ev.tracker);
+  if (ev.pipeline != NULL)
+    gst_object_unref (ev.pipeline);
+  if (ev.loop != NULL)
+    g_main_loop_unref (ev.loop);
+  if (ev.ids != NULL)
+    g_hash_table_destroy (ev.ids);
+  if (ev.init != NULL)
+    g_array_free (ev.init, TRUE);
+  g_clear_error (&err);
   g_strfreev (props);
   g_free (input);
   g_free (init_path);
