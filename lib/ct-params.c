@@ -17,6 +17,7 @@ ct_params_init (ct_params *p)
   p->reassoc_radius = 8.0;
   p->reassoc_motion = 0.75;
   p->motion_ratio = 0.35;
+  p->figure_ground = 1;
   p->resample_threshold = 2.0;
   p->window_margin = 4.0;
   p->proposal_correction = 0;
@@ -58,6 +59,7 @@ ct_params_validate (const ct_params *p, ct_error *err)
   CHECK_RANGE (reassoc_radius, 1e-3, 100.0);
   CHECK_RANGE (reassoc_motion, 1e-3, 100.0);
   CHECK_RANGE (motion_ratio, 0.0, 1.0);
+  CHECK_RANGE (figure_ground, 0, 1);
   CHECK_RANGE (resample_threshold, 0.0, 1000.0);
   CHECK_RANGE (window_margin, 0.0, 100.0);
   CHECK_RANGE (proposal_correction, 0, 1);

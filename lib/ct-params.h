@@ -62,6 +62,14 @@ typedef struct {
    * frame against a median of 8); a rigid slow object keeps reassoc_motion.
    * [0, 1]; 0.35. */
   double motion_ratio;
+  /* Not in the paper. 1: the target's motion is taken from the followed
+   * corners that move unlike the background (the median motion of the
+   * features in a ring of region_margin around the box), when there are two
+   * or more and they are a quarter of the followed corners at least; static
+   * background corners inside a loose box then fail the motion test above
+   * instead of holding the box still. 0: the median of all followed corners.
+   * Measured in docs/evaluation.md. */
+  int figure_ground;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
    * the paper; 2.0 px, about twice the per-frame spread a proposal of

@@ -318,7 +318,36 @@ find_in_box (const ct_target *tg, int n, int self, const ct_observation *obs,
   return pick;
 }
 
-/* Median of v[0..n), n <= 32; v is reordered. */
+/* The background's motion around a target: the median motion of the tracked
+ * features in the ring between its box and the box grown by region_margin,
+ * outside every other target. False with fewer than three such features. */
+static bool
+background_motion (const ct_target *tg, const ct_observation *obs,
+    const ct_step_ctx *ctx, float *bx, float *by)
+{
+  enum { MAX_RING = 64 };
+  float rx[MAX_RING], ry[MAX_RING];
+  float m = (float) ctx->p->region_margin;
+  ct_box outer = { tg->box.x - m, tg->box.y - m, tg->box.w + 2 * m,
+    tg->box.h + 2 * m };
+  int n = 0;
+  for (int j = 0; j < obs->n_feats && n < MAX_RING; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (f->status != CT_FEATURE_TRACKED || !ct_box_contains (&outer, f->x, f->y)
+        || ct_box_contains (&tg->box, f->x, f->y)
+        || ct_in_occlusion (ctx, f->x, f->y))
+      continue;
+    rx[n] = f->dx;
+    ry[n++] = f->dy;
+  }
+  if (n < 3)
+    return false;
+  *bx = ct_median (rx, n);
+  *by = ct_median (ry, n);
+  return true;
+}
+
+/* Median of v[0..n); v is reordered. */
 float
 ct_median (float *v, int n)
 {
@@ -367,8 +396,33 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
       followed++;
     }
   }
-  double mvx = followed > 0 ? ct_median (mdx, followed) : tg->box_vx;
-  double mvy = followed > 0 ? ct_median (mdy, followed) : tg->box_vy;
+  /* Figure over ground: the corners that move unlike the background, when
+   * there are enough of them, say how the target moves. Split on the pairs
+   * before any median reorders them. */
+  float fdx[32], fdy[32], bx, by;
+  int moving = 0;
+  if (p->figure_ground && followed >= 2
+      && background_motion (tg, obs, ctx, &bx, &by)) {
+    double still2 = p->reassoc_motion * p->reassoc_motion;
+    for (int k = 0; k < followed; k++) {
+      double ex = mdx[k] - bx, ey = mdy[k] - by;
+      if (ex * ex + ey * ey > still2) {
+        fdx[moving] = mdx[k];
+        fdy[moving++] = mdy[k];
+      }
+    }
+  }
+  double mvx, mvy;
+  if (moving >= 2 && 4 * moving >= followed) {
+    mvx = ct_median (fdx, moving);
+    mvy = ct_median (fdy, moving);
+  } else if (followed > 0) {
+    mvx = ct_median (mdx, followed);
+    mvy = ct_median (mdy, followed);
+  } else {
+    mvx = tg->box_vx;
+    mvy = tg->box_vy;
+  }
   double tol = fmax (p->reassoc_motion, p->motion_ratio * hypot (mvx, mvy));
   double tol2 = tol * tol;
   /* A target whose box centre has left the image re-associates nothing: the

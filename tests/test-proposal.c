@@ -263,6 +263,39 @@ START_TEST (test_corner_without_history_takes_target_motion)
 }
 END_TEST
 
+START_TEST (test_figure_over_ground)
+{
+  /* Two corners on static background inside the box, two on the object
+   * moving 8 px a frame, static features all around the box: the object's
+   * corners say how the target moves, the background ones are distractors.
+   * Without the rule the median (-4) suits neither. */
+  ct_klt_feature f[8];
+  for (int i = 0; i < 4; i++) {
+    float d = i < 2 ? 0.0f : -8.0f;
+    f[i] = feat (10 + i, tg.est[i].x + d, tg.est[i].y, d, 0,
+        CT_FEATURE_TRACKED);
+  }
+  float ring[4][2] = { { 80, 80 }, { 140, 80 }, { 80, 140 }, { 140, 140 } };
+  for (int k = 0; k < 4; k++)
+    f[4 + k] = feat (50 + k, ring[k][0], ring[k][1], 0, 0,
+        CT_FEATURE_TRACKED);
+  ct_observation obs = observe (f, 8);
+  params.figure_ground = 1;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
+  ck_assert_int_eq (tg.prop[1].kase, CT_CASE_AR2);
+  ck_assert_int_eq (tg.prop[2].kase, CT_CASE_KLT);
+  ck_assert_int_eq (tg.prop[3].kase, CT_CASE_KLT);
+
+  for (int i = 0; i < 4; i++)
+    tg.cs[i].feature = 10 + i;
+  params.figure_ground = 0;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_ne (tg.prop[2].kase, CT_CASE_KLT);
+  ck_assert_int_ne (tg.prop[3].kase, CT_CASE_KLT);
+}
+END_TEST
+
 static Suite *
 proposal_suite (void)
 {
@@ -278,6 +311,7 @@ proposal_suite (void)
   tcase_add_test (tc, test_distractor_motion_is_a_failure);
   tcase_add_test (tc, test_tolerance_grows_with_speed);
   tcase_add_test (tc, test_corner_without_history_takes_target_motion);
+  tcase_add_test (tc, test_figure_over_ground);
   suite_add_tcase (s, tc);
   return s;
 }
