@@ -110,11 +110,67 @@ def plots(name, results, out_dir):
     return path
 
 
+NAMES = {
+    "otb_crossing": "OTB Crossing (360x240, 120 frames)",
+    "vot_bag": "VOT bag (480x360, 196 frames)",
+    "vot2015_ball1": "VOT 2015 ball1 (1280x720, 105 frames)",
+}
+
+
+def tables(report):
+    """The report's result tables, in markdown."""
+    out = []
+    for seq in ctscore.SINGLE:
+        r = report[seq]
+        ours = r["cornertrack"]["fps"]
+        out += [f"### {NAMES[seq]}", "",
+                f"![success and precision](eval/{seq}.png)", "",
+                "| tracker | success AUC | precision @20 px | mean centre "
+                "error px | fps (tracker alone) | cornertrack fps / its fps |",
+                "|---|---|---|---|---|---|"]
+        for t, v in sorted(r.items(), key=lambda kv: -kv[1]["success_auc"]):
+            name = f"**{t}**" if t == "cornertrack" else t
+            out.append(f"| {name} | {v['success_auc']:.3f} | "
+                       f"{v['precision20']:.3f} | "
+                       f"{v['mean_centre_error']:.1f} | {v['fps']:.0f} | "
+                       f"{ours / v['fps']:.2f} |")
+        out.append("")
+    for seq in ctscore.MULTI:
+        r = report[seq]
+        ours = r["cornertrack"]["fps"]
+        out += ["### PETS 2009 S2.L1, frames 1-400 (768x576, 10 people)", "",
+                "| tracker | MOTA | IDF1 | ID switches | mostly tracked | "
+                "mostly lost | fps (tracker alone) | cornertrack fps / its "
+                "fps |", "|---|---|---|---|---|---|---|---|"]
+        for t, v in sorted(r.items(), key=lambda kv: -kv[1]["mota"]):
+            name = f"**{t}**" if t == "cornertrack" else t
+            out.append(f"| {name} | {v['mota']:.3f} | {v['idf1']:.3f} | "
+                       f"{v['num_switches']:.0f} | {v['mostly_tracked']:.0f} "
+                       f"| {v['mostly_lost']:.0f} | {v['fps']:.1f} | "
+                       f"{ours / v['fps']:.2f} |")
+        c = r["cornertrack"]
+        out += ["", f"cornertrack's whole pipeline (decode, convert, track) "
+                f"ran at {c['pipeline_fps']:.1f} fps on PETS, the element "
+                f"alone at {c['fps']:.1f} fps.", ""]
+    return "\n".join(out)
+
+
+def update_report(path, report):
+    """Rewrites the results between the report's markers."""
+    start, end = "<!-- results:start -->", "<!-- results:end -->"
+    text = open(path).read()
+    a, b = text.index(start) + len(start), text.index(end)
+    with open(path, "w") as f:
+        f.write(text[:a] + "\n" + tables(report) + "\n" + text[b:])
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--peers", default=",".join(ALL_PEERS))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "eval"))
     ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "eval"))
+    ap.add_argument("--report", default=os.path.join(ROOT, "docs",
+                                                     "evaluation.md"))
     args = ap.parse_args()
     peers = [p for p in args.peers.split(",") if p]
     os.makedirs(args.out, exist_ok=True)
@@ -132,8 +188,10 @@ def main():
     path = os.path.join(args.figures, "results.json")
     with open(path, "w") as f:
         json.dump(report, f, indent=1, sort_keys=True)
-    print(json.dumps(report, indent=1, sort_keys=True))
-    print(f"evaluate: figures in {args.figures}")
+    if args.report:
+        update_report(args.report, report)
+    print(tables(report))
+    print(f"evaluate: figures in {args.figures}, tables in {args.report}")
 
 
 if __name__ == "__main__":

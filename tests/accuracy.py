@@ -12,12 +12,12 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 
 # Measured 2026-12-13 with scripts/evaluate.sh (docs/evaluation.md): success
-# AUC otb_crossing 0.353, vot_bag 0.029, vot2015_ball1 0.086; PETS MOTA
-# -0.851, IDF1 0.127. Each guard is the measurement less 0.05, or half of it
-# where that would leave nothing to guard; MOTA less 0.1.
-MIN_SUCCESS_AUC = {"otb_crossing": 0.30, "vot_bag": 0.015,
-                   "vot2015_ball1": 0.043}
-MIN_PETS = {"mota": -0.95, "idf1": 0.063}
+# AUC otb_crossing 0.387, vot_bag 0.029, vot2015_ball1 0.087; PETS MOTA
+# -0.862, IDF1 0.125. Each guard is the measurement less 0.05 (MOTA: less
+# 0.1), or half of it where that would leave nothing to guard.
+MIN_SUCCESS_AUC = {"otb_crossing": 0.337, "vot_bag": 0.015,
+                   "vot2015_ball1": 0.037}
+MIN_PETS = {"mota": -0.962, "idf1": 0.075}
 
 
 def main(argv):
@@ -45,7 +45,7 @@ def main(argv):
         auc = ctscore.otb_figures(boxes, gt)["success_auc"]
         ok = auc >= MIN_SUCCESS_AUC[name]
         print(f"accuracy: {name} success AUC {auc:.3f} "
-              f"(guard {MIN_SUCCESS_AUC[name]:.2f}) {'ok' if ok else 'LOW'}")
+              f"(guard {MIN_SUCCESS_AUC[name]:.3f}) {'ok' if ok else 'LOW'}")
         if not ok:
             failures.append(name)
     folder, video, last = ctscore.MULTI["pets09_s2l1"]
@@ -57,7 +57,7 @@ def main(argv):
     m = ctscore.mot_figures(gt, tracks, last)
     for k, guard in MIN_PETS.items():
         ok = m[k] >= guard
-        print(f"accuracy: pets09_s2l1 {k} {m[k]:.3f} (guard {guard:.2f}) "
+        print(f"accuracy: pets09_s2l1 {k} {m[k]:.3f} (guard {guard:.3f}) "
               f"{'ok' if ok else 'LOW'}")
         if not ok:
             failures.append(f"pets09_s2l1 {k}")
