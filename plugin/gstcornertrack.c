@@ -565,48 +565,86 @@ stats_locked (GstCornerTrack * self)
       self->tracker ? ct_tracker_n_targets (self->tracker) : 0, NULL);
 }
 
+/* Where each tracker property lives in ct_params: set and get go through
+ * this table rather than a case each. */
+typedef enum
+{
+  FIELD_INT,
+  FIELD_DOUBLE,
+  FIELD_BOOLEAN                 /* an int field holding 0 or 1 */
+} field_kind;
+
+static const struct
+{
+  guint prop;
+  gsize offset;
+  field_kind kind;
+} tracker_fields[] = {
+  {PROP_N_CORNERS, G_STRUCT_OFFSET (ct_params, n_corners), FIELD_INT},
+  {PROP_N_PARTICLES, G_STRUCT_OFFSET (ct_params, n_particles), FIELD_INT},
+  {PROP_ALPHA, G_STRUCT_OFFSET (ct_params, alpha), FIELD_DOUBLE},
+  {PROP_SIGMA, G_STRUCT_OFFSET (ct_params, sigma), FIELD_DOUBLE},
+  {PROP_TRA, G_STRUCT_OFFSET (ct_params, tra), FIELD_INT},
+  {PROP_PATCH_RADIUS, G_STRUCT_OFFSET (ct_params, patch_radius),
+      FIELD_DOUBLE},
+  {PROP_RESAMPLE_THRESHOLD, G_STRUCT_OFFSET (ct_params, resample_threshold),
+      FIELD_DOUBLE},
+  {PROP_PROPOSAL_CORRECTION, G_STRUCT_OFFSET (ct_params,
+          proposal_correction), FIELD_BOOLEAN},
+  {PROP_MAX_TARGETS, G_STRUCT_OFFSET (ct_params, max_targets), FIELD_INT},
+  {PROP_LOST_TIMEOUT, G_STRUCT_OFFSET (ct_params, lost_timeout), FIELD_INT},
+  {PROP_MAX_FEATURES, G_STRUCT_OFFSET (ct_params, klt.max_features),
+      FIELD_INT},
+};
+
+/* Copies between a tracker property and its field; FALSE when prop_id is
+ * not a tracker property. */
+static gboolean
+tracker_field (ct_params * params, guint prop_id, GValue * value,
+    gboolean set)
+{
+  for (guint i = 0; i < G_N_ELEMENTS (tracker_fields); i++) {
+    if (tracker_fields[i].prop != prop_id)
+      continue;
+    gpointer field = G_STRUCT_MEMBER_P (params, tracker_fields[i].offset);
+    switch (tracker_fields[i].kind) {
+      case FIELD_INT:
+        if (set)
+          *(int *) field = g_value_get_int (value);
+        else
+          g_value_set_int (value, *(int *) field);
+        break;
+      case FIELD_DOUBLE:
+        if (set)
+          *(double *) field = g_value_get_double (value);
+        else
+          g_value_set_double (value, *(double *) field);
+        break;
+      case FIELD_BOOLEAN:
+        if (set)
+          *(int *) field = g_value_get_boolean (value);
+        else
+          g_value_set_boolean (value, *(int *) field);
+        break;
+    }
+    return TRUE;
+  }
+  return FALSE;
+}
+
 static void
 gst_corner_track_set_property (GObject * object, guint prop_id,
     const GValue * value, GParamSpec * pspec)
 {
   GstCornerTrack *self = GST_CORNER_TRACK (object);
   GST_OBJECT_LOCK (self);
+  if (tracker_field (&self->params, prop_id, (GValue *) value, TRUE)) {
+    GST_OBJECT_UNLOCK (self);
+    return;
+  }
   switch (prop_id) {
-    case PROP_N_CORNERS:
-      self->params.n_corners = g_value_get_int (value);
-      break;
-    case PROP_N_PARTICLES:
-      self->params.n_particles = g_value_get_int (value);
-      break;
-    case PROP_ALPHA:
-      self->params.alpha = g_value_get_double (value);
-      break;
-    case PROP_SIGMA:
-      self->params.sigma = g_value_get_double (value);
-      break;
-    case PROP_TRA:
-      self->params.tra = g_value_get_int (value);
-      break;
-    case PROP_PATCH_RADIUS:
-      self->params.patch_radius = g_value_get_double (value);
-      break;
-    case PROP_RESAMPLE_THRESHOLD:
-      self->params.resample_threshold = g_value_get_double (value);
-      break;
-    case PROP_PROPOSAL_CORRECTION:
-      self->params.proposal_correction = g_value_get_boolean (value);
-      break;
     case PROP_SEED:
       self->seed = g_value_get_uint64 (value);
-      break;
-    case PROP_MAX_TARGETS:
-      self->params.max_targets = g_value_get_int (value);
-      break;
-    case PROP_LOST_TIMEOUT:
-      self->params.lost_timeout = g_value_get_int (value);
-      break;
-    case PROP_MAX_FEATURES:
-      self->params.klt.max_features = g_value_get_int (value);
       break;
     case PROP_TARGETS:
       g_free (self->targets);
@@ -646,42 +684,13 @@ gst_corner_track_get_property (GObject * object, guint prop_id,
     return;
   }
   GST_OBJECT_LOCK (self);
+  if (tracker_field (&self->params, prop_id, value, FALSE)) {
+    GST_OBJECT_UNLOCK (self);
+    return;
+  }
   switch (prop_id) {
-    case PROP_N_CORNERS:
-      g_value_set_int (value, self->params.n_corners);
-      break;
-    case PROP_N_PARTICLES:
-      g_value_set_int (value, self->params.n_particles);
-      break;
-    case PROP_ALPHA:
-      g_value_set_double (value, self->params.alpha);
-      break;
-    case PROP_SIGMA:
-      g_value_set_double (value, self->params.sigma);
-      break;
-    case PROP_TRA:
-      g_value_set_int (value, self->params.tra);
-      break;
-    case PROP_PATCH_RADIUS:
-      g_value_set_double (value, self->params.patch_radius);
-      break;
-    case PROP_RESAMPLE_THRESHOLD:
-      g_value_set_double (value, self->params.resample_threshold);
-      break;
-    case PROP_PROPOSAL_CORRECTION:
-      g_value_set_boolean (value, self->params.proposal_correction);
-      break;
     case PROP_SEED:
       g_value_set_uint64 (value, self->seed);
-      break;
-    case PROP_MAX_TARGETS:
-      g_value_set_int (value, self->params.max_targets);
-      break;
-    case PROP_LOST_TIMEOUT:
-      g_value_set_int (value, self->params.lost_timeout);
-      break;
-    case PROP_MAX_FEATURES:
-      g_value_set_int (value, self->params.klt.max_features);
       break;
     case PROP_TARGETS:
       g_value_set_string (value, self->targets);

@@ -613,6 +613,51 @@ GST_START_TEST (test_unsupported_format)
 
 GST_END_TEST;
 
+GST_START_TEST (test_properties)
+{
+  /* Defaults are the library's, and every tracker property lands in its
+   * own field: set distinct values and read them back. */
+  GstElement *e = gst_element_factory_make ("cornertrack", NULL);
+  ct_params def;
+  ct_params_init (&def);
+  gint n_corners, max_features;
+  gdouble alpha;
+  gboolean correction;
+  g_object_get (e, "n-corners", &n_corners, "alpha", &alpha,
+      "max-features", &max_features, "proposal-correction", &correction,
+      NULL);
+  fail_unless_equals_int (n_corners, def.n_corners);
+  fail_unless_equals_float (alpha, def.alpha);
+  fail_unless_equals_int (max_features, def.klt.max_features);
+  fail_unless_equals_int (correction, def.proposal_correction);
+  static const gchar *ints[] = { "n-corners", "n-particles", "tra",
+    "max-targets", "lost-timeout", "max-features"
+  };
+  static const gchar *doubles[] = { "alpha", "sigma", "patch-radius",
+    "resample-threshold"
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (ints); i++)
+    g_object_set (e, ints[i], (gint) (3 + i), NULL);
+  for (guint i = 0; i < G_N_ELEMENTS (doubles); i++)
+    g_object_set (e, doubles[i], 0.25 * (i + 1), NULL);
+  g_object_set (e, "proposal-correction", TRUE, NULL);
+  for (guint i = 0; i < G_N_ELEMENTS (ints); i++) {
+    gint v;
+    g_object_get (e, ints[i], &v, NULL);
+    fail_unless_equals_int (v, 3 + i);
+  }
+  for (guint i = 0; i < G_N_ELEMENTS (doubles); i++) {
+    gdouble v;
+    g_object_get (e, doubles[i], &v, NULL);
+    fail_unless_equals_float (v, 0.25 * (i + 1));
+  }
+  g_object_get (e, "proposal-correction", &correction, NULL);
+  fail_unless (correction);
+  gst_object_unref (e);
+}
+
+GST_END_TEST;
+
 static Suite *
 cornertrack_suite (void)
 {
@@ -630,6 +675,7 @@ cornertrack_suite (void)
   tcase_add_test (tc, test_init_from_meta);
   tcase_add_test (tc, test_overlay_draws);
   tcase_add_test (tc, test_unsupported_format);
+  tcase_add_test (tc, test_properties);
   suite_add_tcase (s, tc);
   return s;
 }
