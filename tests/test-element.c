@@ -636,10 +636,11 @@ GST_START_TEST (test_properties)
   static const gchar *doubles[] = { "alpha", "sigma", "patch-radius",
     "resample-threshold"
   };
+  static const gdouble values[] = { 0.25, 0.5, 2.0, 3.0 };
   for (guint i = 0; i < G_N_ELEMENTS (ints); i++)
     g_object_set (e, ints[i], (gint) (3 + i), NULL);
   for (guint i = 0; i < G_N_ELEMENTS (doubles); i++)
-    g_object_set (e, doubles[i], 0.25 * (i + 1), NULL);
+    g_object_set (e, doubles[i], values[i], NULL);
   g_object_set (e, "proposal-correction", TRUE, NULL);
   for (guint i = 0; i < G_N_ELEMENTS (ints); i++) {
     gint v;
@@ -649,7 +650,7 @@ GST_START_TEST (test_properties)
   for (guint i = 0; i < G_N_ELEMENTS (doubles); i++) {
     gdouble v;
     g_object_get (e, doubles[i], &v, NULL);
-    fail_unless_equals_float (v, 0.25 * (i + 1));
+    fail_unless_equals_float (v, values[i]);
   }
   g_object_get (e, "proposal-correction", &correction, NULL);
   fail_unless (correction);
