@@ -22,6 +22,10 @@ ct_params_init (ct_params *p)
   p->window_margin = 4.0;
   p->proposal_correction = 0;
   p->estimate = CT_ESTIMATE_MMSE;
+  p->colour_search = CT_COLOUR_SEARCH_ALWAYS;
+  p->colour_hold = 0.7;
+  p->scale_gain = 0.25;
+  p->duplicate_iou = 0.4;
   p->max_targets = 64;
   p->lost_fraction = 0.25;
   p->lost_timeout = 25;
@@ -64,6 +68,10 @@ ct_params_validate (const ct_params *p, ct_error *err)
   CHECK_RANGE (window_margin, 0.0, 100.0);
   CHECK_RANGE (proposal_correction, 0, 1);
   CHECK_RANGE (estimate, CT_ESTIMATE_MMSE, CT_ESTIMATE_MAP);
+  CHECK_RANGE (colour_search, CT_COLOUR_SEARCH_OFF, CT_COLOUR_SEARCH_ALWAYS);
+  CHECK_RANGE (colour_hold, 0.0, 1.0);
+  CHECK_RANGE (scale_gain, 0.0, 1.0);
+  CHECK_RANGE (duplicate_iou, 1e-6, 1.0);
   CHECK_RANGE (max_targets, 1, 1024);
   CHECK_RANGE (lost_fraction, 0.0, 1.0);
   CHECK_RANGE (lost_timeout, 0, 100000);

@@ -19,6 +19,14 @@ typedef enum {
   CT_ESTIMATE_MAP   /* the particle of highest weight */
 } ct_estimate;
 
+/* The box-level colour search (not in the paper; lib/ct-meanshift.c). */
+typedef enum {
+  CT_COLOUR_SEARCH_OFF,    /* the box moves with its corners only */
+  CT_COLOUR_SEARCH_LOST,   /* mean shift when fewer than two corners were
+                            * followed, where the box would only coast */
+  CT_COLOUR_SEARCH_ALWAYS  /* mean shift from the corners' box every frame */
+} ct_colour_search;
+
 typedef struct {
   /* Corners per target, nx/2 in the paper: 8 (a 16-dimensional state).
    * 1..32. */
@@ -86,6 +94,32 @@ typedef struct {
    * the centre error by 2 to 7 (docs/parameters.md, test-scenes). */
   int proposal_correction;
   ct_estimate estimate;
+
+  /* Not in the paper: the box-level colour search. The box's colour, a
+   * background-weighted RGB 8x8x8 histogram of the first box, is sought by
+   * mean shift from where the corners put the box; when it matches better
+   * there, the box, the corners and their particles move together. On the
+   * real sequences of docs/evaluation.md it is what keeps a box on a target
+   * KLT cannot follow (motion blur, a smooth ball) or on a walker whose box
+   * holds more background corners than his own. Default ALWAYS. */
+  ct_colour_search colour_search;
+  /* A target whose corners are lost (lost_fraction) stays tracking while the
+   * colour search matches its box at least this well (Bhattacharyya
+   * coefficient). [0, 1]; 0.7: on ball1 0.5 kept tracks on the wrong place,
+   * 0.8 lost the ball where it blurs (docs/evaluation.md). */
+  double colour_hold;
+  /* Fraction of the scale change measured on the corners (the median ratio
+   * of pairwise distances, six pairs at least) applied to the box each
+   * frame. 1 is the rectangle following its corners; on real video the
+   * measure drifts upwards (PETS walkers grew by 15% in 15 frames), so the
+   * default damps it. [0, 1]; 0.25. */
+  double scale_gain;
+  /* Two tracks whose boxes overlap by more than this IoU follow one object:
+   * the one whose colour matches its own model less is lost, and dropped
+   * after lost_timeout such frames. Not in the paper, where nothing stops two
+   * targets from converging on one person once one has lost its own.
+   * (0, 1]; 1 turns it off; 0.4. */
+  double duplicate_iou;
 
   /* Track management, not in the paper. */
   int max_targets;          /* 1..1024; default 64 */

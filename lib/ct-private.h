@@ -78,6 +78,28 @@ double ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     const bool *visible, int n, float h, const float *refs,
     ct_hist_scratch *scratch, int *n_visible);
 
+/* ---- box-level colour search (ct-meanshift.c) ---- */
+
+/* The box's Epanechnikov-weighted histogram with the colours of the ring
+ * margin px around it weighted down (corrected background weighting);
+ * scratch holds 512 floats. */
+void ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
+    float *scratch);
+
+/* Bhattacharyya coefficient between the box's histogram and model. */
+double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
+    float *scratch);
+
+/* Mean shift of start's centre towards model, at most max_iterations steps
+ * and max_shift px on each axis; the box keeps its size. *rho: the
+ * coefficient at the result. The bins must cover start grown by max_shift. */
+ct_box ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
+    int max_iterations, float max_shift, float *scratch, double *rho);
+
+/* Mean-shift steps at most per frame; it stops earlier once a step moves the
+ * box less than half a pixel. */
+#define CT_MEAN_SHIFT_STEPS 20
+
 /* ---- shape likelihood (ct-shape.c), eq. 6-8 ---- */
 
 /* Eq. 6: s = sum_j exp(-|z_j - x|^2 / scale^2) over the observed corners. */
@@ -180,12 +202,16 @@ typedef struct {
   ct_corner_state *cs;
   ct_corner_proposal *prop;
   float *ref;        /* n_corners * 512: H*_{k-1}, colour reference */
+  float *model;      /* 512: the whole box's colour, for the box search */
+  double box_rho;    /* the box search's coefficient, -1 when it did not run */
   bool *visible;     /* n_corners scratch */
   ct_pt *prev;       /* n_corners: x*_{k-1}, for the box update */
   float box_vx, box_vy; /* the box's last measured motion, px per frame */
   float confidence;
   ct_track_state state;
   int age, since_confident, lost_streak;
+  bool duplicate;       /* on the same object as a better-matching target */
+  int duplicate_streak;
   int resamples;     /* resampling steps so far, for tests */
 } ct_target;
 
@@ -210,6 +236,7 @@ typedef struct {
   int *near_index;
   int *zone_index;
   ct_hist_scratch *hist;
+  float *box_scratch;      /* CT_HIST_BINS floats */
 } ct_step_ctx;
 
 /* Median of v[0..n), reordering v. */
@@ -239,11 +266,14 @@ void ct_target_step (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
 
 /* Moves a box with its corners: the median displacement and the median ratio
- * of pairwise distances of the corners marked in use (three at least for a
- * scale change; none moves the box by the median of all). Robust to a
- * minority of corners that drift, as occluded or distracted ones do. */
+ * of pairwise distances of the corners marked in use (CT_SCALE_MIN_PAIRS
+ * pairs at least for a scale change, of which scale_gain is applied; none
+ * in use moves the box by the median of all). Robust to a minority of
+ * corners that drift, as occluded or distracted ones do. */
 ct_box ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
-    const bool *use, int n);
+    const bool *use, int n, float scale_gain);
+
+#define CT_SCALE_MIN_PAIRS 6
 
 /* Fewer corners than this followed by KLT and the box coasts on its own last
  * velocity instead (an AR(2) on the box, as eq. 5 does for one corner). */

@@ -24,9 +24,10 @@ ct_target_alloc (ct_target *tg, const ct_params *p)
   tg->cs = calloc (n, sizeof *tg->cs);
   tg->prop = calloc (n, sizeof *tg->prop);
   tg->ref = calloc (n * CT_HIST_BINS, sizeof *tg->ref);
+  tg->model = calloc (CT_HIST_BINS, sizeof *tg->model);
   tg->visible = calloc (n, sizeof *tg->visible);
   return tg->particles && tg->spare && tg->logw && tg->w && tg->logq
-      && tg->index && tg->est && tg->prev && tg->pub && tg->cs && tg->prop && tg->ref
+      && tg->index && tg->est && tg->prev && tg->pub && tg->cs && tg->prop && tg->ref && tg->model
       && tg->visible;
 }
 
@@ -45,6 +46,7 @@ ct_target_release (ct_target *tg)
   free (tg->cs);
   free (tg->prop);
   free (tg->ref);
+  free (tg->model);
   free (tg->visible);
   memset (tg, 0, sizeof *tg);
 }
@@ -103,7 +105,7 @@ is_taken (const ct_target *tg, int n, const ct_step_ctx *ctx, uint32_t id)
 
 ct_box
 ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
-    const bool *use, int n)
+    const bool *use, int n, float scale_gain)
 {
   float ratio[32 * 31 / 2], dx[32], dy[32];
   int r = 0, k = 0;
@@ -119,9 +121,10 @@ ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
         ratio[r++] = d1 / d0;
     }
   }
-  /* Three corners (three pairs) at least, so that one distracted corner
-   * cannot set the scale. */
-  float scale = r >= 3 ? ct_median (ratio, r) : 1.0f;
+  /* Four corners (six pairs) at least, so that one or two distracted
+   * corners cannot set the scale. */
+  float scale = r >= CT_SCALE_MIN_PAIRS
+      ? 1.0f + scale_gain * (ct_median (ratio, r) - 1.0f) : 1.0f;
   /* Scaling about the box centre c, a corner at p moves to
    * c + t + scale (p - c): each corner implies a translation t; the median
    * of those is the centre's motion. */
@@ -244,6 +247,12 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
 
   tg->box = box;
   tg->box_vx = tg->box_vy = 0.0f;
+  float m = (float) p->region_margin;
+  ct_binmap_fill (obs->map, obs->frame, (int) floorf (box.x - m) - 1,
+      (int) floorf (box.y - m) - 1, (int) ceilf (box.x + box.w + m) + 2,
+      (int) ceilf (box.y + box.h + m) + 2);
+  ct_box_model (obs->map, box, m, tg->model, ctx->box_scratch);
+  tg->box_rho = -1.0;
 
   int anchored = 0;
   for (int i = 0; i < n; i++) {
@@ -607,7 +616,8 @@ update_state (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
     tg->state = CT_TRACK_LOST;
   else if (2 * occluded >= n)
     tg->state = CT_TRACK_OCCLUDED;
-  else if (anchored < p->lost_fraction * visible)
+  else if (anchored < p->lost_fraction * visible
+      && !(tg->box_rho >= p->colour_hold))
     tg->state = CT_TRACK_LOST;
   else
     tg->state = CT_TRACK_TRACKING;
@@ -615,6 +625,52 @@ update_state (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
   tg->age++;
   tg->since_confident = tg->confidence >= p->confident_threshold
       ? 0 : tg->since_confident + 1;
+}
+
+/* The box-level colour search (ct_params.colour_search): mean shift from
+ * where the corners put the box; on a better colour match the box, the
+ * corners and their particles move by the same shift, and the shift joins
+ * the box's velocity, which a coasting box goes on with. */
+static void
+search_box (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
+    int followed)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners, np = p->n_particles;
+  ct_box b = tg->box;
+  tg->box_rho = -1.0;
+  if (p->colour_search == CT_COLOUR_SEARCH_OFF
+      || (p->colour_search == CT_COLOUR_SEARCH_LOST && followed >= 2))
+    return;
+  /* Mean shift cannot see the part of a box outside the image and pulls it
+   * back in: a target leaving the frame would stay at its edge. */
+  if (b.x < 0 || b.y < 0 || b.x + b.w > obs->width
+      || b.y + b.h > obs->height)
+    return;
+  float reach = fmaxf (b.w, b.h);
+  ct_binmap_fill (obs->map, obs->frame, (int) floorf (b.x - reach) - 1,
+      (int) floorf (b.y - reach) - 1, (int) ceilf (b.x + b.w + reach) + 2,
+      (int) ceilf (b.y + b.h + reach) + 2);
+  double rho0 = ct_box_similarity (obs->map, b, tg->model, ctx->box_scratch);
+  double rho;
+  ct_box s = ct_mean_shift (obs->map, b, tg->model, CT_MEAN_SHIFT_STEPS,
+      reach, ctx->box_scratch, &rho);
+  tg->box_rho = rho0;
+  if (!(rho > rho0))
+    return;
+  tg->box_rho = rho;
+  float dx = s.x - b.x, dy = s.y - b.y;
+  tg->box = s;
+  tg->box_vx += dx;
+  tg->box_vy += dy;
+  for (int i = 0; i < n; i++) {
+    tg->est[i].x += dx;
+    tg->est[i].y += dy;
+  }
+  for (size_t k = 0; k < (size_t) np * n; k++) {
+    tg->particles[k].x += dx;
+    tg->particles[k].y += dy;
+  }
 }
 
 void
@@ -658,6 +714,10 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
     for (int m = 0; m < np; m++)
       tg->logw[m] = log (tg->w[m]);
 
+  /* The corners' references are taken where their own filter put them,
+   * before the colour search moves them: taken after, they adopt whatever
+   * the search settled on, and the corners can no longer pull a box back
+   * from a wrong match (PETS MOTA 0.11 against 0.22, docs/evaluation.md). */
   fill_bins_around (obs, tg->est, (size_t) n, h);
   for (int i = 0; i < n; i++)
     tg->visible[i] = tg->cs[i].mode != CT_MODE_OCCLUDED;
@@ -671,7 +731,8 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   for (int i = 0; i < n; i++)
     followed += tg->visible[i] = tg->cs[i].mode == CT_MODE_KLT;
   if (followed >= CT_BOX_MIN_FOLLOWED) {
-    ct_box b = ct_box_follow (tg->box, tg->prev, tg->est, tg->visible, n);
+    ct_box b = ct_box_follow (tg->box, tg->prev, tg->est, tg->visible, n,
+        (float) p->scale_gain);
     tg->box_vx = (b.x + b.w / 2) - (tg->box.x + tg->box.w / 2);
     tg->box_vy = (b.y + b.h / 2) - (tg->box.y + tg->box.h / 2);
     tg->box = b;
@@ -679,5 +740,6 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
     tg->box.x += tg->box_vx;
     tg->box.y += tg->box_vy;
   }
+  search_box (tg, obs, ctx, followed);
   update_state (tg, obs, ctx, colour);
 }

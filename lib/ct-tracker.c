@@ -31,6 +31,7 @@ struct ct_tracker {
   ct_pt *near;
   int *near_index, *zone_index;
   ct_hist_scratch hist;
+  float box_scratch[CT_HIST_BINS];
 };
 
 static double
@@ -152,6 +153,49 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   if (out_id != NULL)
     *out_id = id;
   return CT_OK;
+}
+
+static float
+box_iou (ct_box a, ct_box b)
+{
+  float x0 = fmaxf (a.x, b.x), y0 = fmaxf (a.y, b.y);
+  float x1 = fminf (a.x + a.w, b.x + b.w), y1 = fminf (a.y + a.h, b.y + b.h);
+  float inter = fmaxf (x1 - x0, 0.0f) * fmaxf (y1 - y0, 0.0f);
+  float uni = a.w * a.h + b.w * b.h - inter;
+  return uni > 0.0f ? inter / uni : 0.0f;
+}
+
+/* Two boxes on one object: the one whose colour matches its own model less
+ * has lost its target to the other. */
+static void
+suppress_duplicates (ct_tracker *t)
+{
+  int nt = t->p.max_targets;
+  for (int i = 0; i < nt; i++)
+    t->targets[i].duplicate = false;
+  for (int i = 0; i < nt; i++) {
+    ct_target *a = &t->targets[i];
+    if (a->phase != CT_TARGET_ACTIVE || a->state == CT_TRACK_LOST)
+      continue;
+    for (int j = i + 1; j < nt; j++) {
+      ct_target *b = &t->targets[j];
+      if (b->phase != CT_TARGET_ACTIVE || b->state == CT_TRACK_LOST
+          || box_iou (a->box, b->box) <= t->p.duplicate_iou)
+        continue;
+      double ra = a->box_rho >= 0 ? a->box_rho : a->confidence;
+      double rb = b->box_rho >= 0 ? b->box_rho : b->confidence;
+      ct_target *loser = ra < rb || (ra == rb && a->age < b->age) ? a : b;
+      loser->duplicate = true;
+    }
+  }
+  for (int i = 0; i < nt; i++) {
+    ct_target *tg = &t->targets[i];
+    tg->duplicate_streak = tg->duplicate ? tg->duplicate_streak + 1 : 0;
+    if (tg->duplicate) {
+      tg->state = CT_TRACK_LOST;
+      tg->lost_streak = tg->duplicate_streak;
+    }
+  }
 }
 
 static void
@@ -339,7 +383,7 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
     colour->height };
   obs.feats = ct_klt_features (t->klt, &obs.n_feats);
   ct_step_ctx ctx = { &t->p, t->rng, t->occluders, 0, t->taken, 0, t->near,
-    t->near_index, t->zone_index, &t->hist };
+    t->near_index, t->zone_index, &t->hist, t->box_scratch };
 
   for (int i = 0; i < t->p.max_targets; i++) {
     ct_target *tg = &t->targets[i];
@@ -356,7 +400,12 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
       continue;
     }
     ct_target_step (tg, &obs, &ctx);
-    if (tg->state == CT_TRACK_LOST && tg->lost_streak > t->p.lost_timeout) {
+  }
+  suppress_duplicates (t);
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_target *tg = &t->targets[i];
+    if (tg->phase == CT_TARGET_ACTIVE && tg->state == CT_TRACK_LOST
+        && tg->lost_streak > t->p.lost_timeout) {
       tg->phase = CT_TARGET_FREE;
       t->dropped[t->n_dropped++] = tg->id;
     }

@@ -9,6 +9,7 @@ ct_public_headers = files(
 
 ct_sources = files(
   'ct-colour.c',
+  'ct-meanshift.c',
   'ct-error.c',
   'ct-estimate.c',
   'ct-frame.c',

@@ -113,6 +113,10 @@ enum
   PROP_MAX_TARGETS,
   PROP_LOST_TIMEOUT,
   PROP_MAX_FEATURES,
+  PROP_COLOUR_SEARCH,
+  PROP_COLOUR_HOLD,
+  PROP_SCALE_GAIN,
+  PROP_DUPLICATE_IOU,
   PROP_TARGETS,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
@@ -571,7 +575,8 @@ typedef enum
 {
   FIELD_INT,
   FIELD_DOUBLE,
-  FIELD_BOOLEAN                 /* an int field holding 0 or 1 */
+  FIELD_BOOLEAN,                /* an int field holding 0 or 1 */
+  FIELD_ENUM                    /* an enum field */
 } field_kind;
 
 static const struct
@@ -595,6 +600,12 @@ static const struct
   {PROP_LOST_TIMEOUT, G_STRUCT_OFFSET (ct_params, lost_timeout), FIELD_INT},
   {PROP_MAX_FEATURES, G_STRUCT_OFFSET (ct_params, klt.max_features),
       FIELD_INT},
+  {PROP_COLOUR_SEARCH, G_STRUCT_OFFSET (ct_params, colour_search),
+      FIELD_ENUM},
+  {PROP_COLOUR_HOLD, G_STRUCT_OFFSET (ct_params, colour_hold), FIELD_DOUBLE},
+  {PROP_SCALE_GAIN, G_STRUCT_OFFSET (ct_params, scale_gain), FIELD_DOUBLE},
+  {PROP_DUPLICATE_IOU, G_STRUCT_OFFSET (ct_params, duplicate_iou),
+      FIELD_DOUBLE},
 };
 
 /* Copies between a tracker property and its field; FALSE when prop_id is
@@ -625,6 +636,12 @@ tracker_field (ct_params * params, guint prop_id, GValue * value,
           *(int *) field = g_value_get_boolean (value);
         else
           g_value_set_boolean (value, *(int *) field);
+        break;
+      case FIELD_ENUM:
+        if (set)
+          *(ct_colour_search *) field = g_value_get_enum (value);
+        else
+          g_value_set_enum (value, *(ct_colour_search *) field);
         break;
     }
     return TRUE;
@@ -730,6 +747,24 @@ gst_corner_track_finalize (GObject * object)
 #define TRACKER_FLAGS \
     (G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)
 
+GType
+gst_corner_track_colour_search_get_type (void)
+{
+  static gsize type = 0;
+  static const GEnumValue values[] = {
+    {CT_COLOUR_SEARCH_OFF, "Corners only, as in the paper", "off"},
+    {CT_COLOUR_SEARCH_LOST,
+        "Only when fewer than two corners were followed", "lost"},
+    {CT_COLOUR_SEARCH_ALWAYS, "Every frame", "always"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&type)) {
+    GType t = g_enum_register_static ("GstCornerTrackColourSearch", values);
+    g_once_init_leave (&type, t);
+  }
+  return type;
+}
+
 static void
 gst_corner_track_class_init (GstCornerTrackClass * klass)
 {
@@ -739,6 +774,7 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
   GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
   ct_params def;
   ct_params_init (&def);
+  gst_type_mark_as_plugin_api (GST_TYPE_CORNER_TRACK_COLOUR_SEARCH, 0);
 
   gobject_class->set_property = gst_corner_track_set_property;
   gobject_class->get_property = gst_corner_track_get_property;
@@ -823,6 +859,53 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
       g_param_spec_boolean ("proposal-correction", "Proposal correction",
           "Divide weights by the proposal density (applies at start)",
           def.proposal_correction, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:colour-search:
+   *
+   * Not in the paper: mean shift of the whole box towards its first colour
+   * (a background-weighted RGB histogram), from where the corners put it;
+   * on a better match the box and its corners move there. It keeps the box
+   * on targets KLT cannot follow: motion blur, smooth objects, walkers whose
+   * box holds more background corners than their own (docs/evaluation.md).
+   */
+  g_object_class_install_property (gobject_class, PROP_COLOUR_SEARCH,
+      g_param_spec_enum ("colour-search", "Colour search",
+          "When the box is also sought by its colour (applies at start)",
+          GST_TYPE_CORNER_TRACK_COLOUR_SEARCH, def.colour_search,
+          TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:colour-hold:
+   *
+   * A target whose corners are lost stays tracking while the colour search
+   * matches its box at least this well (Bhattacharyya coefficient).
+   */
+  g_object_class_install_property (gobject_class, PROP_COLOUR_HOLD,
+      g_param_spec_double ("colour-hold", "Colour hold",
+          "Colour match of the box that keeps a target without corners "
+          "tracking (applies at start)", 0.0, 1.0, def.colour_hold,
+          TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:scale-gain:
+   *
+   * Fraction of the scale change measured on the corners that the box takes
+   * each frame: 1 follows the corners, 0 keeps the first box's size.
+   */
+  g_object_class_install_property (gobject_class, PROP_SCALE_GAIN,
+      g_param_spec_double ("scale-gain", "Scale gain",
+          "Fraction of the corners' scale change the box takes each frame "
+          "(applies at start)", 0.0, 1.0, def.scale_gain, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:duplicate-iou:
+   *
+   * Two tracks whose boxes overlap by more than this IoU are taken to follow
+   * one object: the one matching its own colour less is lost (and dropped
+   * after #GstCornerTrack:lost-timeout frames). 1 turns it off.
+   */
+  g_object_class_install_property (gobject_class, PROP_DUPLICATE_IOU,
+      g_param_spec_double ("duplicate-iou", "Duplicate IoU",
+          "Overlap above which the worse of two tracks is lost; 1: off "
+          "(applies at start)", 1e-6, 1.0, def.duplicate_iou,
+          TRACKER_FLAGS));
   /**
    * GstCornerTrack:seed:
    *

@@ -8,6 +8,10 @@
 G_BEGIN_DECLS
 
 #define GST_TYPE_CORNER_TRACK (gst_corner_track_get_type ())
+#define GST_TYPE_CORNER_TRACK_COLOUR_SEARCH \
+    (gst_corner_track_colour_search_get_type ())
+GType gst_corner_track_colour_search_get_type (void);
+
 G_DECLARE_FINAL_TYPE (GstCornerTrack, gst_corner_track, GST, CORNER_TRACK,
     GstVideoFilter)
 

@@ -337,9 +337,15 @@ GST_START_TEST (test_formats_agree)
     float worst = 0;
     for (int f = 0; f < N; f++)
       worst = fmaxf (worst, box_centre_error (ref[f], got[f]));
+    /* Packed formats carry the same pixels and must give the same tracks;
+     * 4:2:0 formats carry chroma at half resolution, so the colours at the
+     * object's rim differ, and the colour search follows the colours. */
+    gboolean subsampled = formats[k] == GST_VIDEO_FORMAT_I420
+        || formats[k] == GST_VIDEO_FORMAT_NV12;
+    float tolerance = subsampled ? 3.0f : 0.01f;
     GST_INFO ("%s: largest centre difference from RGB %.2f px",
         gst_video_format_to_string (formats[k]), worst);
-    fail_unless (worst <= 1.0f, "%s differs from RGB by %.2f px",
+    fail_unless (worst <= tolerance, "%s differs from RGB by %.2f px",
         gst_video_format_to_string (formats[k]), worst);
   }
 }

@@ -153,6 +153,70 @@ START_TEST (test_colour_likelihood_visible_only)
 }
 END_TEST
 
+/* ---- the box-level colour search ---- */
+
+/* A 60x60 map: background bin 1 with every fifth column bin 2, and a 12x12
+ * square of bin 7 at (24, 24). */
+static ct_binmap
+square_map (uint16_t *bins)
+{
+  enum { W = 60 };
+  for (int y = 0; y < W; y++)
+    for (int x = 0; x < W; x++)
+      bins[y * W + x] = x >= 24 && x < 36 && y >= 24 && y < 36 ? 7
+          : x % 5 == 0 ? 2 : 1;
+  ct_binmap m = { W, W, bins };
+  return m;
+}
+
+START_TEST (test_box_model_background_weighted)
+{
+  /* The ring is about 80% bin 1 and 20% bin 2: bin 1 is weighted by about
+   * 0.2 / 0.8 in the model, bin 2, the ring's rarest, by 1, and bin 7
+   * (absent from the ring) by 1. */
+  static uint16_t bins[60 * 60];
+  ct_binmap m = square_map (bins);
+  static float plain[CT_HIST_BINS], model[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  ct_box box = { 20, 20, 20, 20 };
+  ct_box_model (&m, box, 0.0f, plain, scratch);
+  ct_box_model (&m, box, 8.0f, model, scratch);
+  ck_assert_float_gt (plain[1], 0.0f);
+  float r1 = model[1] / model[7], p1 = plain[1] / plain[7];
+  float r2 = model[2] / model[7], p2 = plain[2] / plain[7];
+  ck_assert_float_gt (r1 / p1, 0.15f);
+  ck_assert_float_lt (r1 / p1, 0.3f);
+  ck_assert_float_eq_tol (r2 / p2, 1.0f, 0.03f);
+  double sum = 0.0;
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    sum += model[u];
+  ck_assert_double_eq_tol (sum, 1.0, 1e-5);
+}
+END_TEST
+
+START_TEST (test_mean_shift_converges)
+{
+  static uint16_t bins[60 * 60];
+  ct_binmap m = square_map (bins);
+  static float model[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  /* A pixel's position is its index, as in KLT: the square's centre is at
+   * 29.5. */
+  ct_box truth = { 21.5f, 21.5f, 16, 16 };
+  ct_box_model (&m, truth, 8.0f, model, scratch);
+  ct_box start = { 27, 18, 16, 16 };
+  double rho0 = ct_box_similarity (&m, start, model, scratch), rho;
+  ct_box got = ct_mean_shift (&m, start, model, 20, 16.0f, scratch, &rho);
+  ck_assert_float_eq_tol (got.x, truth.x, 1.0f);
+  ck_assert_float_eq_tol (got.y, truth.y, 1.0f);
+  ck_assert_float_eq (got.w, start.w);
+  ck_assert_double_gt (rho, rho0);
+  ck_assert_double_ge (rho, 0.95);
+  /* A shorter leash stops it max_shift px from the start on each axis. */
+  got = ct_mean_shift (&m, start, model, 20, 2.0f, scratch, &rho);
+  ck_assert_float_eq_tol (got.x, start.x - 2.0f, 1e-4f);
+  ck_assert_float_eq_tol (got.y, start.y + 2.0f, 1e-4f);
+}
+END_TEST
+
 /* ---- shape, eq. 6-8, and eq. 10 ---- */
 
 START_TEST (test_shape_by_hand)
@@ -451,6 +515,10 @@ math_suite (void)
   tcase_add_test (lik, test_shape_by_hand);
   tcase_add_test (lik, test_mixed_likelihood);
   suite_add_tcase (s, lik);
+  TCase *ms = tcase_create ("meanshift");
+  tcase_add_test (ms, test_box_model_background_weighted);
+  tcase_add_test (ms, test_mean_shift_converges);
+  suite_add_tcase (s, ms);
   TCase *init = tcase_create ("init");
   tcase_add_test (init, test_zones_quadrants);
   tcase_add_test (init, test_zones_equal_counts);

@@ -40,8 +40,15 @@ START_TEST (test_scale_2x)
 {
   scene *s = scene_single (0.0f, 0.0f, powf (2.0f, 1.0f / 99.0f), 0.0f, 0.0f);
   ct_params p = defaults ();
-  scene_result r = run_one (s, &p, 100, "scale 2x");
+  /* The rectangle following its corners, as in the paper. */
+  p.scale_gain = 1.0;
+  scene_result r = run_one (s, &p, 100, "scale 2x, scale gain 1");
   ck_assert_float_ge (r.final_iou, 0.7f);
+  /* The default takes a quarter of each frame's change: the box grows, but
+   * lags (one that kept its size would end at IoU 0.25). */
+  p = defaults ();
+  r = run_one (s, &p, 100, "scale 2x, default gain");
+  ck_assert_float_ge (r.final_iou, 0.3f);
   scene_free (s);
 }
 END_TEST
@@ -164,6 +171,8 @@ START_TEST (test_effect_proposal_correction)
    * assumed: docs/parameters.md reports the figures. */
   scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
   ct_params p = defaults ();
+  /* The paper's filter alone: the colour search would mask the effect. */
+  p.colour_search = CT_COLOUR_SEARCH_OFF;
   p.proposal_correction = 0;
   scene_result off = run_one (s, &p, 100, "proposal correction off");
   p.proposal_correction = 1;
@@ -177,6 +186,7 @@ START_TEST (test_effect_resample_threshold)
 {
   scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
   ct_params p = defaults ();
+  p.colour_search = CT_COLOUR_SEARCH_OFF;
   double errors[3];
   double thresholds[3] = { 0.0, 2.0, 1000.0 };
   for (int i = 0; i < 3; i++) {

@@ -1,5 +1,7 @@
 /* The tracker's public contract: arguments, ids, lifecycle, errors. */
 #include <math.h>
+#include <stdbool.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "ct-check.h"
@@ -274,6 +276,94 @@ START_TEST (test_yuv_matches_rgb)
 }
 END_TEST
 
+START_TEST (test_duplicates)
+{
+  /* Two targets on one object: the next frame one is lost, and it is
+   * dropped after lost_timeout frames; with duplicate_iou 1 both live. */
+  for (int off = 0; off < 2; off++) {
+    ct_tracker_free (tracker);
+    params.lost_timeout = 3;
+    params.duplicate_iou = off ? 1.0 : 0.4;
+    ct_rng_seed (&rng, 1);
+    ck_assert_int_eq (ct_tracker_new (&params, &rng, &tracker, NULL), CT_OK);
+    ct_box b = scene_truth (sc, 0, 0);
+    uint32_t first, second;
+    ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &first, NULL),
+        CT_OK);
+    ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &second, NULL),
+        CT_OK);
+    step (0);
+    step (1);
+    int n, lost = 0;
+    const ct_track *t = ct_tracker_get_tracks (tracker, &n);
+    ck_assert_int_eq (n, 2);
+    for (int i = 0; i < n; i++)
+      lost += t[i].state == CT_TRACK_LOST;
+    ck_assert_int_eq (lost, off ? 0 : 1);
+    for (int f = 2; f < 8; f++)
+      step (f);
+    ct_tracker_get_tracks (tracker, &n);
+    ck_assert_int_eq (n, off ? 2 : 1);
+  }
+}
+END_TEST
+
+/* A red disc of radius 10 at (cx, cy) on plain gray, whose luma is fresh
+ * noise every frame: colour that stays, and no feature KLT can follow from
+ * one frame to the next (as under heavy motion blur). */
+static void
+draw_disc (uint8_t *rgb, uint8_t *gray, int w, int h, float cx, float cy,
+    ct_rng *noise)
+{
+  for (int y = 0; y < h; y++)
+    for (int x = 0; x < w; x++) {
+      float d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+      bool in = d2 < 100.0f;
+      uint8_t *p = rgb + (y * w + x) * 3;
+      p[0] = in ? 200 : 110;
+      p[1] = in ? 40 : 110;
+      p[2] = in ? 40 : 110;
+      gray[y * w + x] = (uint8_t) ct_rng_below (noise, 256);
+    }
+}
+
+START_TEST (test_colour_search_without_features)
+{
+  enum { W = 160, H = 120 };
+  static uint8_t rgb[W * H * 3], gray[W * H];
+  float err[2];
+  for (int search = 0; search < 2; search++) {
+    ct_tracker_free (tracker);
+    params.colour_search = search ? CT_COLOUR_SEARCH_ALWAYS
+        : CT_COLOUR_SEARCH_OFF;
+    ct_rng_seed (&rng, 1);
+    ck_assert_int_eq (ct_tracker_new (&params, &rng, &tracker, NULL), CT_OK);
+    ct_box b = { 30, 50, 20, 20 };
+    ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
+        CT_OK);
+    float cx = 40, cy = 60;
+    ct_rng noise;
+    ct_rng_seed (&noise, 9);
+    for (int f = 0; f < 20; f++, cx += 4.0f) {
+      draw_disc (rgb, gray, W, H, cx, cy, &noise);
+      ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb }, { W * 3 } };
+      ct_gray_view g = { gray, W, H, W };
+      ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, NULL), CT_OK);
+    }
+    cx -= 4.0f;
+    int n;
+    const ct_track *t = ct_tracker_get_tracks (tracker, &n);
+    ck_assert_int_eq (n, 1);
+    ct_box truth = { cx - 10, cy - 10, 20, 20 };
+    err[search] = box_centre_error (t[0].box, truth);
+    printf ("flickering disc, colour search %s: centre error %.2f px\n",
+        search ? "always" : "off", err[search]);
+  }
+  ck_assert_float_le (err[1], 2.0f);
+  ck_assert_float_gt (err[0], 10.0f);
+}
+END_TEST
+
 static Suite *
 tracker_suite (void)
 {
@@ -290,6 +380,8 @@ tracker_suite (void)
   tcase_add_test (api, test_process_rejects_bad_frames);
   tcase_add_test (api, test_idle_tracker);
   tcase_add_test (api, test_yuv_matches_rgb);
+  tcase_add_test (api, test_duplicates);
+  tcase_add_test (api, test_colour_search_without_features);
   suite_add_tcase (s, api);
   return s;
 }

@@ -1,0 +1,161 @@
+/* The box-level colour search: mean shift over the whole box (Comaniciu,
+ * Ramesh and Meer, "Kernel-based object tracking", 2003) with the corrected
+ * background-weighted model of Ning et al. (2012). Not in the paper, whose
+ * colour cue lives in the corners' patches: it holds the box on a target
+ * that KLT cannot follow (blur, fast or smooth objects), where every corner
+ * is in the AR branch of eq. 5 and nothing else would move the box. */
+#include "ct-private.h"
+
+#include <math.h>
+#include <string.h>
+
+/* Adds the box's pixels to hist with the Epanechnikov profile over the
+ * ellipse inscribed in it; returns the sum of the weights. */
+static float
+box_histogram (const ct_binmap *map, ct_box b, float *hist)
+{
+  float cx = b.x + b.w / 2, cy = b.y + b.h / 2;
+  float ax = b.w / 2, ay = b.h / 2;
+  if (!(ax > 0.5f && ay > 0.5f))
+    return 0.0f;
+  int x0 = (int) fmaxf (ceilf (cx - ax), 0.0f);
+  int y0 = (int) fmaxf (ceilf (cy - ay), 0.0f);
+  int x1 = (int) fminf (floorf (cx + ax), (float) map->width - 1);
+  int y1 = (int) fminf (floorf (cy + ay), (float) map->height - 1);
+  float total = 0.0f;
+  for (int y = y0; y <= y1; y++) {
+    const uint16_t *row = map->bins + (size_t) y * map->width;
+    float ny = (y - cy) / ay;
+    for (int x = x0; x <= x1; x++) {
+      float nx = (x - cx) / ax;
+      float k = ct_epanechnikov (nx * nx + ny * ny);
+      hist[row[x]] += k;
+      total += k;
+    }
+  }
+  return total;
+}
+
+static void
+normalise (float *hist, float total)
+{
+  if (total <= 0.0f)
+    return;
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    hist[u] /= total;
+}
+
+/* The ring between b and b grown by margin on every side, unweighted. */
+static void
+ring_histogram (const ct_binmap *map, ct_box b, float margin, float *hist)
+{
+  int x0 = (int) fmaxf (floorf (b.x - margin), 0.0f);
+  int y0 = (int) fmaxf (floorf (b.y - margin), 0.0f);
+  int x1 = (int) fminf (ceilf (b.x + b.w + margin), (float) map->width - 1);
+  int y1 = (int) fminf (ceilf (b.y + b.h + margin), (float) map->height - 1);
+  float total = 0.0f;
+  for (int y = y0; y <= y1; y++) {
+    const uint16_t *row = map->bins + (size_t) y * map->width;
+    for (int x = x0; x <= x1; x++) {
+      if (ct_box_contains (&b, (float) x, (float) y))
+        continue;
+      hist[row[x]] += 1.0f;
+      total += 1.0f;
+    }
+  }
+  normalise (hist, total);
+}
+
+void
+ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
+    float *scratch)
+{
+  memset (model, 0, CT_HIST_BINS * sizeof *model);
+  memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
+  box_histogram (map, b, model);
+  ring_histogram (map, b, margin, scratch);
+  /* Colours common around the box count less in the model: v_u = o* / o_u,
+   * o* the smallest non-zero share of the ring. */
+  float least = INFINITY;
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    if (scratch[u] > 0.0f)
+      least = fminf (least, scratch[u]);
+  float total = 0.0f;
+  for (int u = 0; u < CT_HIST_BINS; u++) {
+    if (scratch[u] > 0.0f)
+      model[u] *= least / scratch[u];
+    total += model[u];
+  }
+  normalise (model, total);
+}
+
+double
+ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
+    float *scratch)
+{
+  memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
+  normalise (scratch, box_histogram (map, b, scratch));
+  return ct_bhattacharyya (scratch, model);
+}
+
+/* One mean-shift step: the weighted mean of the pixel positions, weights
+ * sqrt (q_u / p_u); the Epanechnikov profile's derivative is constant, so
+ * every pixel inside the ellipse counts alike. */
+static bool
+shift_once (const ct_binmap *map, ct_box b, const float *model,
+    const float *cand, float *nx_out, float *ny_out)
+{
+  float cx = b.x + b.w / 2, cy = b.y + b.h / 2;
+  float ax = b.w / 2, ay = b.h / 2;
+  int x0 = (int) fmaxf (ceilf (cx - ax), 0.0f);
+  int y0 = (int) fmaxf (ceilf (cy - ay), 0.0f);
+  int x1 = (int) fminf (floorf (cx + ax), (float) map->width - 1);
+  int y1 = (int) fminf (floorf (cy + ay), (float) map->height - 1);
+  double sx = 0.0, sy = 0.0, sw = 0.0;
+  for (int y = y0; y <= y1; y++) {
+    const uint16_t *row = map->bins + (size_t) y * map->width;
+    float ny = (y - cy) / ay;
+    for (int x = x0; x <= x1; x++) {
+      float nx = (x - cx) / ax;
+      if (nx * nx + ny * ny >= 1.0f)
+        continue;
+      uint16_t u = row[x];
+      if (cand[u] <= 0.0f || model[u] <= 0.0f)
+        continue;
+      double w = sqrt ((double) model[u] / cand[u]);
+      sx += w * x;
+      sy += w * y;
+      sw += w;
+    }
+  }
+  if (sw <= 0.0)
+    return false;
+  *nx_out = (float) (sx / sw);
+  *ny_out = (float) (sy / sw);
+  return true;
+}
+
+ct_box
+ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
+    int max_iterations, float max_shift, float *scratch, double *rho)
+{
+  ct_box b = start;
+  for (int it = 0; it < max_iterations; it++) {
+    memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
+    normalise (scratch, box_histogram (map, b, scratch));
+    float nx, ny;
+    if (!shift_once (map, b, model, scratch, &nx, &ny))
+      break;
+    nx = fminf (fmaxf (nx - start.w / 2, start.x - max_shift),
+        start.x + max_shift);
+    ny = fminf (fmaxf (ny - start.h / 2, start.y - max_shift),
+        start.y + max_shift);
+    float dx = nx - b.x, dy = ny - b.y;
+    b.x = nx;
+    b.y = ny;
+    if (dx * dx + dy * dy < 0.25f)
+      break;
+  }
+  *rho = ct_box_similarity (map, b, model, scratch);
+  return b;
+}
