@@ -11,16 +11,20 @@ static float
 accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
     ct_hist_scratch *scratch)
 {
-  int x0 = (int) ceilf (cx - h), x1 = (int) floorf (cx + h);
   int y0 = (int) ceilf (cy - h), y1 = (int) floorf (cy + h);
-  if (x0 < 0) x0 = 0;
   if (y0 < 0) y0 = 0;
-  if (x1 > map->width - 1) x1 = map->width - 1;
   if (y1 > map->height - 1) y1 = map->height - 1;
-  float inv_h2 = 1.0f / (h * h), total = 0.0f;
+  float h2 = h * h, inv_h2 = 1.0f / h2, total = 0.0f;
   for (int y = y0; y <= y1; y++) {
-    const uint16_t *row = map->bins + (size_t) y * map->width;
     float dy2 = (y - cy) * (y - cy);
+    if (dy2 >= h2)
+      continue;
+    /* The row's chord of the disc: the profile is positive only there. */
+    float half = sqrtf (h2 - dy2);
+    int x0 = (int) ceilf (cx - half), x1 = (int) floorf (cx + half);
+    if (x0 < 0) x0 = 0;
+    if (x1 > map->width - 1) x1 = map->width - 1;
+    const uint16_t *row = map->bins + (size_t) y * map->width;
     for (int x = x0; x <= x1; x++) {
       float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
       if (k <= 0.0f)

@@ -5,6 +5,9 @@
  * input format, and a frame gives the same tracks as RGB or as I420. */
 #include "ct-private.h"
 
+#include <stdlib.h>
+#include <string.h>
+
 #include "ct-error-private.h"
 
 static int
@@ -80,29 +83,72 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
       (int) f->format);
 }
 
+/* One row's bins in [x0, x1), the format dispatched once a row. */
 static void
-pixel_rgb (const ct_frame *f, int x, int y, int rgb[3])
+fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 {
-  int r, g, b, bpp;
+  int r, g, b, bpp, rgb[3];
   if (packed_layout (f->format, &r, &g, &b, &bpp)) {
-    const uint8_t *p = f->planes[0] + (size_t) y * f->strides[0] + x * bpp;
-    rgb[0] = p[r];
-    rgb[1] = p[g];
-    rgb[2] = p[b];
+    const uint8_t *p = f->planes[0] + (size_t) y * f->strides[0] + x0 * bpp;
+    for (int x = x0; x < x1; x++, p += bpp)
+      out[x] = ct_rgb_bin (p[r], p[g], p[b]);
     return;
   }
-  int luma = f->planes[0][(size_t) y * f->strides[0] + x];
-  int u, v;
-  if (f->format == CT_FORMAT_I420) {
-    u = f->planes[1][(size_t) (y / 2) * f->strides[1] + x / 2];
-    v = f->planes[2][(size_t) (y / 2) * f->strides[2] + x / 2];
-  } else {
-    const uint8_t *uv = f->planes[1] + (size_t) (y / 2) * f->strides[1]
-        + (x / 2) * 2;
-    u = uv[0];
-    v = uv[1];
+  const uint8_t *luma = f->planes[0] + (size_t) y * f->strides[0];
+  bool planar = f->format == CT_FORMAT_I420;
+  const uint8_t *cu = f->planes[1] + (size_t) (y / 2) * f->strides[1];
+  const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2]
+      : cu + 1;
+  int step = planar ? 1 : 2;
+  for (int x = x0; x < x1; x++) {
+    ct_yuv_to_rgb (luma[x], cu[(x / 2) * step], cv[(x / 2) * step], rgb);
+    out[x] = ct_rgb_bin (rgb[0], rgb[1], rgb[2]);
   }
-  ct_yuv_to_rgb (luma, u, v, rgb);
+}
+
+static int
+blocks_across (int n)
+{
+  return (n + CT_BINMAP_BLOCK - 1) / CT_BINMAP_BLOCK;
+}
+
+bool
+ct_binmap_resize (ct_binmap *map, int width, int height)
+{
+  size_t nb = (size_t) blocks_across (width) * blocks_across (height);
+  uint16_t *bins = malloc ((size_t) width * height * sizeof *bins);
+  uint32_t *stamp = calloc (nb, sizeof *stamp);
+  if (bins == NULL || stamp == NULL) {
+    free (bins);
+    free (stamp);
+    return false;
+  }
+  ct_binmap_release (map);
+  map->bins = bins;
+  map->stamp = stamp;
+  map->width = width;
+  map->height = height;
+  map->frame = 1;
+  return true;
+}
+
+void
+ct_binmap_release (ct_binmap *map)
+{
+  free (map->bins);
+  free (map->stamp);
+  memset (map, 0, sizeof *map);
+}
+
+void
+ct_binmap_new_frame (ct_binmap *map)
+{
+  if (++map->frame == 0) {
+    /* After 2^32 frames the stamps would be taken for current ones. */
+    memset (map->stamp, 0, (size_t) blocks_across (map->width)
+        * blocks_across (map->height) * sizeof *map->stamp);
+    map->frame = 1;
+  }
 }
 
 void
@@ -113,14 +159,23 @@ ct_binmap_fill (ct_binmap *map, const ct_frame *f, int x0, int y0, int x1,
   if (y0 < 0) y0 = 0;
   if (x1 > map->width) x1 = map->width;
   if (y1 > map->height) y1 = map->height;
-  for (int y = y0; y < y1; y++) {
-    uint16_t *row = map->bins + (size_t) y * map->width;
-    for (int x = x0; x < x1; x++) {
-      int rgb[3];
-      pixel_rgb (f, x, y, rgb);
-      row[x] = ct_rgb_bin (rgb[0], rgb[1], rgb[2]);
+  if (x0 >= x1 || y0 >= y1 || map->stamp == NULL)
+    return;
+  int across = blocks_across (map->width);
+  for (int by = y0 / CT_BINMAP_BLOCK; by <= (y1 - 1) / CT_BINMAP_BLOCK; by++)
+    for (int bx = x0 / CT_BINMAP_BLOCK; bx <= (x1 - 1) / CT_BINMAP_BLOCK;
+        bx++) {
+      uint32_t *st = &map->stamp[(size_t) by * across + bx];
+      if (*st == map->frame)
+        continue;
+      *st = map->frame;
+      int px0 = bx * CT_BINMAP_BLOCK, py0 = by * CT_BINMAP_BLOCK;
+      int px1 = px0 + CT_BINMAP_BLOCK, py1 = py0 + CT_BINMAP_BLOCK;
+      if (px1 > map->width) px1 = map->width;
+      if (py1 > map->height) py1 = map->height;
+      for (int y = py0; y < py1; y++)
+        fill_row (f, y, px0, px1, map->bins + (size_t) y * map->width);
     }
-  }
 }
 
 ct_status

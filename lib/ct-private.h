@@ -19,11 +19,18 @@ typedef struct {
 /* ---- frame: colour bin map (ct-frame.c) ---- */
 
 /* Each pixel's colour bin b(x) of eq. 3, filled on demand inside the regions
- * the targets need, so that every format gives the same histograms. */
+ * the targets need, so that every format gives the same histograms. Filling
+ * goes by blocks of CT_BINMAP_BLOCK x CT_BINMAP_BLOCK pixels, each stamped
+ * with the frame it was filled for, so that the regions of several targets
+ * and steps cost each pixel one conversion a frame. */
 typedef struct {
   int width, height;
-  uint16_t *bins; /* width * height */
+  uint16_t *bins;   /* width * height */
+  uint32_t *stamp;  /* one per block, row-major; NULL: the map is complete */
+  uint32_t frame;   /* the current frame's stamp, never 0 */
 } ct_binmap;
+
+#define CT_BINMAP_BLOCK 16
 
 /* The bin of an RGB triple: R, G, B each quantised to 3 bits. */
 static inline uint16_t
@@ -35,9 +42,18 @@ ct_rgb_bin (int r, int g, int b)
 /* BT.601 limited-range YCbCr to RGB, clamped to 0..255. */
 void ct_yuv_to_rgb (int y, int u, int v, int rgb[3]);
 
-/* Fills map->bins inside [x0, x1) x [y0, y1) (clipped) from frame. */
+/* Makes map->bins valid inside [x0, x1) x [y0, y1) (clipped) for frame:
+ * fills the blocks there not yet filled since ct_binmap_new_frame(). */
 void ct_binmap_fill (ct_binmap *map, const ct_frame *frame, int x0, int y0,
     int x1, int y1);
+
+/* Allocates bins and stamps for width x height; false on failure (the map
+ * is then left as it was). */
+bool ct_binmap_resize (ct_binmap *map, int width, int height);
+void ct_binmap_release (ct_binmap *map);
+
+/* Marks every block stale: the next fills convert the new frame. */
+void ct_binmap_new_frame (ct_binmap *map);
 
 /* ---- colour likelihood (ct-colour.c), eq. 3 and 9 ---- */
 
@@ -99,6 +115,10 @@ ct_box ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
 /* Mean-shift steps at most per frame; it stops earlier once a step moves the
  * box less than half a pixel. */
 #define CT_MEAN_SHIFT_STEPS 20
+
+/* The gain in Bhattacharyya coefficient a colour search must make for the
+ * box to move (ct-target.c). */
+#define CT_COLOUR_SEARCH_MARGIN 0.01
 
 /* ---- shape likelihood (ct-shape.c), eq. 6-8 ---- */
 
@@ -247,6 +267,7 @@ const ct_klt_feature *ct_find_feature (const ct_observation *obs,
     uint32_t id);
 
 bool ct_box_contains (const ct_box *b, float x, float y);
+float ct_box_iou (ct_box a, ct_box b);
 bool ct_in_occlusion (const ct_step_ctx *ctx, float x, float y);
 
 /* Allocates a target slot's arrays for p; false on allocation failure. */

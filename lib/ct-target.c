@@ -629,8 +629,10 @@ update_state (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
 
 /* The box-level colour search (ct_params.colour_search): mean shift from
  * where the corners put the box; on a better colour match the box, the
- * corners and their particles move by the same shift, and the shift joins
- * the box's velocity, which a coasting box goes on with. */
+ * corners and their particles move by the same shift. The shift stays out
+ * of the box's velocity, which remains the corners' measured motion: fed
+ * back, each correction was taken for motion and the box overshot (PETS
+ * MOTA 0.23 with it, 0.28 without; docs/evaluation.md). */
 static void
 search_box (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
     int followed)
@@ -656,13 +658,14 @@ search_box (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
   ct_box s = ct_mean_shift (obs->map, b, tg->model, CT_MEAN_SHIFT_STEPS,
       reach, ctx->box_scratch, &rho);
   tg->box_rho = rho0;
-  if (!(rho > rho0))
+  /* A shift that gains less than this is the noise of a histogram over a
+   * moving box, and would take a box its corners hold well off them (0.16
+   * px mean error on the synthetic scenes with the margin, 2.6 without). */
+  if (!(rho > rho0 + CT_COLOUR_SEARCH_MARGIN))
     return;
   tg->box_rho = rho;
   float dx = s.x - b.x, dy = s.y - b.y;
   tg->box = s;
-  tg->box_vx += dx;
-  tg->box_vy += dy;
   for (int i = 0; i < n; i++) {
     tg->est[i].x += dx;
     tg->est[i].y += dy;

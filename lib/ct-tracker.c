@@ -105,7 +105,7 @@ ct_tracker_free (ct_tracker *t)
   free (t->near);
   free (t->near_index);
   free (t->zone_index);
-  free (t->map.bins);
+  ct_binmap_release (&t->map);
   free (t);
 }
 
@@ -155,8 +155,8 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   return CT_OK;
 }
 
-static float
-box_iou (ct_box a, ct_box b)
+float
+ct_box_iou (ct_box a, ct_box b)
 {
   float x0 = fmaxf (a.x, b.x), y0 = fmaxf (a.y, b.y);
   float x1 = fminf (a.x + a.w, b.x + b.w), y1 = fminf (a.y + a.h, b.y + b.h);
@@ -180,7 +180,7 @@ suppress_duplicates (ct_tracker *t)
     for (int j = i + 1; j < nt; j++) {
       ct_target *b = &t->targets[j];
       if (b->phase != CT_TARGET_ACTIVE || b->state == CT_TRACK_LOST
-          || box_iou (a->box, b->box) <= t->p.duplicate_iou)
+          || ct_box_iou (a->box, b->box) <= t->p.duplicate_iou)
         continue;
       double ra = a->box_rho >= 0 ? a->box_rho : a->confidence;
       double rb = b->box_rho >= 0 ? b->box_rho : b->confidence;
@@ -305,16 +305,13 @@ ct_tracker_get_timing (const ct_tracker *t)
 static ct_status
 ensure_map (ct_tracker *t, int width, int height, ct_error *err)
 {
-  if (t->map.width == width && t->map.height == height)
+  if (t->map.width == width && t->map.height == height) {
+    ct_binmap_new_frame (&t->map);
     return CT_OK;
-  uint16_t *bins = malloc ((size_t) width * height * sizeof *bins);
-  if (bins == NULL)
+  }
+  if (!ct_binmap_resize (&t->map, width, height))
     return ct_error_set (err, CT_ERR_NOMEM, "tracker: no memory for %dx%d",
         width, height);
-  free (t->map.bins);
-  t->map.bins = bins;
-  t->map.width = width;
-  t->map.height = height;
   return CT_OK;
 }
 

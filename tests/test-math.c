@@ -57,7 +57,7 @@ small_map (uint16_t *bins, int w, int h, uint16_t fill)
 {
   for (int i = 0; i < w * h; i++)
     bins[i] = fill;
-  ct_binmap m = { w, h, bins };
+  ct_binmap m = { w, h, bins, NULL, 0 };
   return m;
 }
 
@@ -117,7 +117,7 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
   for (int trial = 0; trial < 200; trial++) {
     for (int i = 0; i < W * H; i++)
       bins[i] = (uint16_t) ct_rng_below (&r, 24);
-    ct_binmap m = { W, H, bins };
+    ct_binmap m = { W, H, bins, NULL, 0 };
     ct_patch_histogram (&m, (float) (ct_rng_uniform (&r) * W),
         (float) (ct_rng_uniform (&r) * H), 5.0f, ref);
     float cx = (float) (ct_rng_uniform (&r) * W - 3);
@@ -165,7 +165,7 @@ square_map (uint16_t *bins)
     for (int x = 0; x < W; x++)
       bins[y * W + x] = x >= 24 && x < 36 && y >= 24 && y < 36 ? 7
           : x % 5 == 0 ? 2 : 1;
-  ct_binmap m = { W, W, bins };
+  ct_binmap m = { W, W, bins, NULL, 0 };
   return m;
 }
 
