@@ -23,7 +23,7 @@ ct_params_init (ct_params *p)
   p->proposal_correction = 0;
   p->estimate = CT_ESTIMATE_MMSE;
   p->colour_search = CT_COLOUR_SEARCH_ALWAYS;
-  p->colour_hold = 0.7;
+  p->colour_hold = 0.6;
   p->scale_gain = 0.25;
   p->duplicate_iou = 0.4;
   p->max_targets = 64;

@@ -105,8 +105,9 @@ typedef struct {
   ct_colour_search colour_search;
   /* A target whose corners are lost (lost_fraction) stays tracking while the
    * colour search matches its box at least this well (Bhattacharyya
-   * coefficient). [0, 1]; 0.7: on ball1 0.5 kept tracks on the wrong place,
-   * 0.8 lost the ball where it blurs (docs/evaluation.md). */
+   * coefficient). [0, 1]; 0.6: from 0.5 to 0.7 the real sequences move
+   * within the spread of the seed, at 0.8 the blurred ball is declared lost
+   * (ball1 success AUC 0.62 against 0.78; docs/evaluation.md). */
   double colour_hold;
   /* Fraction of the scale change measured on the corners (the median ratio
    * of pairwise distances, six pairs at least) applied to the box each
