@@ -659,8 +659,8 @@ search_box (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
       reach, ctx->box_scratch, &rho);
   tg->box_rho = rho0;
   /* A shift that gains less than this is the noise of a histogram over a
-   * moving box, and would take a box its corners hold well off them (0.16
-   * px mean error on the synthetic scenes with the margin, 2.6 without). */
+   * moving box, and would take a box its corners hold well off them (0.34
+   * px mean error on the synthetic scenes with the margin, 2.7 without). */
   if (!(rho > rho0 + CT_COLOUR_SEARCH_MARGIN))
     return;
   tg->box_rho = rho;

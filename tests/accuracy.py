@@ -12,12 +12,12 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 
 # Measured 2026-12-13 with scripts/evaluate.sh (docs/evaluation.md): success
-# AUC otb_crossing 0.387, vot_bag 0.029, vot2015_ball1 0.087; PETS MOTA
-# -0.862, IDF1 0.125. Each guard is the measurement less 0.05 (MOTA: less
-# 0.1), or half of it where that would leave nothing to guard.
-MIN_SUCCESS_AUC = {"otb_crossing": 0.337, "vot_bag": 0.015,
-                   "vot2015_ball1": 0.037}
-MIN_PETS = {"mota": -0.962, "idf1": 0.075}
+# AUC otb_crossing 0.645, vot_bag 0.490, vot2015_ball1 0.782; PETS MOTA
+# 0.270, IDF1 0.503. Each guard is the measurement less 0.05 (MOTA: less
+# 0.1: another seed alone moves it by up to 0.08).
+MIN_SUCCESS_AUC = {"otb_crossing": 0.595, "vot_bag": 0.440,
+                   "vot2015_ball1": 0.732}
+MIN_PETS = {"mota": 0.170, "idf1": 0.453}
 
 
 def main(argv):
