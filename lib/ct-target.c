@@ -74,6 +74,16 @@ ct_box_contains (const ct_box *b, float x, float y)
   return x >= b->x && y >= b->y && x <= b->x + b->w && y <= b->y + b->h;
 }
 
+float
+ct_box_iou (ct_box a, ct_box b)
+{
+  float x0 = fmaxf (a.x, b.x), y0 = fmaxf (a.y, b.y);
+  float x1 = fminf (a.x + a.w, b.x + b.w), y1 = fminf (a.y + a.h, b.y + b.h);
+  float inter = fmaxf (x1 - x0, 0.0f) * fmaxf (y1 - y0, 0.0f);
+  float uni = a.w * a.h + b.w * b.h - inter;
+  return uni > 0.0f ? inter / uni : 0.0f;
+}
+
 bool
 ct_in_occlusion (const ct_step_ctx *ctx, float x, float y)
 {

@@ -155,16 +155,6 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   return CT_OK;
 }
 
-float
-ct_box_iou (ct_box a, ct_box b)
-{
-  float x0 = fmaxf (a.x, b.x), y0 = fmaxf (a.y, b.y);
-  float x1 = fminf (a.x + a.w, b.x + b.w), y1 = fminf (a.y + a.h, b.y + b.h);
-  float inter = fmaxf (x1 - x0, 0.0f) * fmaxf (y1 - y0, 0.0f);
-  float uni = a.w * a.h + b.w * b.h - inter;
-  return uni > 0.0f ? inter / uni : 0.0f;
-}
-
 /* Two boxes on one object: the one whose colour matches its own model less
  * has lost its target to the other. */
 static void

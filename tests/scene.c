@@ -1,5 +1,7 @@
 #include "scene.h"
 
+#include "ct-private.h"
+
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -198,11 +200,7 @@ scene_gray (const scene *s)
 float
 box_iou (ct_box a, ct_box b)
 {
-  float x0 = fmaxf (a.x, b.x), y0 = fmaxf (a.y, b.y);
-  float x1 = fminf (a.x + a.w, b.x + b.w), y1 = fminf (a.y + a.h, b.y + b.h);
-  float inter = fmaxf (x1 - x0, 0) * fmaxf (y1 - y0, 0);
-  float uni = a.w * a.h + b.w * b.h - inter;
-  return uni > 0 ? inter / uni : 0.0f;
+  return ct_box_iou (a, b);
 }
 
 float
