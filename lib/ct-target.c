@@ -27,8 +27,8 @@ ct_target_alloc (ct_target *tg, const ct_params *p)
   tg->model = calloc (CT_HIST_BINS, sizeof *tg->model);
   tg->visible = calloc (n, sizeof *tg->visible);
   return tg->particles && tg->spare && tg->logw && tg->w && tg->logq
-      && tg->index && tg->est && tg->prev && tg->pub && tg->cs && tg->prop && tg->ref && tg->model
-      && tg->visible;
+      && tg->index && tg->est && tg->prev && tg->pub && tg->cs && tg->prop
+      && tg->ref && tg->model && tg->visible;
 }
 
 void

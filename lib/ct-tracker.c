@@ -148,6 +148,8 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   tg->box = *box;
   tg->phase = CT_TARGET_PENDING;
   tg->age = tg->since_confident = tg->lost_streak = tg->resamples = 0;
+  tg->duplicate = false;
+  tg->duplicate_streak = 0;
   tg->confidence = 0.0f;
   tg->state = CT_TRACK_TRACKING;
   if (out_id != NULL)

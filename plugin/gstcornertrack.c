@@ -576,7 +576,7 @@ typedef enum
   FIELD_INT,
   FIELD_DOUBLE,
   FIELD_BOOLEAN,                /* an int field holding 0 or 1 */
-  FIELD_ENUM                    /* an enum field */
+  FIELD_ENUM                    /* a ct_colour_search field */
 } field_kind;
 
 static const struct
