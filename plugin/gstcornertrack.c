@@ -19,6 +19,13 @@
  * through untouched; every buffer leaves with one
  * #GstVideoRegionOfInterestMeta per live track.
  *
+ * Beyond the paper, and measured on real video in the project's
+ * docs/evaluation.md: the box is also sought by mean shift towards its first
+ * colour (#GstCornerTrack:colour-search), of two tracks that converge on one
+ * object the worse is lost (#GstCornerTrack:duplicate-iou), and the corners'
+ * scale change is damped (#GstCornerTrack:scale-gain). `colour-search=off
+ * duplicate-iou=1 scale-gain=1` comes closest to the paper's filter alone.
+ *
  * Targets start from boxes: the #GstCornerTrack:targets property at start,
  * the #GstCornerTrack::add-target action signal at any time, or upstream
  * region-of-interest meta of the type #GstCornerTrack:init-from-meta names
