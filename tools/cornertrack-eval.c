@@ -205,6 +205,26 @@ source_description (const gchar * input, int from, GError ** error)
   return desc;
 }
 
+/* Sets a writable property from text; FALSE for an unknown property or a
+ * value that does not parse or lies outside the property's range, which
+ * g_object_set would only warn about. */
+static gboolean
+set_property (GstElement * element, const gchar * name, const gchar * text)
+{
+  GParamSpec *pspec =
+      g_object_class_find_property (G_OBJECT_GET_CLASS (element), name);
+  if (pspec == NULL || !(pspec->flags & G_PARAM_WRITABLE))
+    return FALSE;
+  GValue v = G_VALUE_INIT;
+  g_value_init (&v, G_PARAM_SPEC_VALUE_TYPE (pspec));
+  gboolean ok = gst_value_deserialize (&v, text)
+      && !g_param_value_validate (pspec, &v);
+  if (ok)
+    g_object_set_property (G_OBJECT (element), name, &v);
+  g_value_unset (&v);
+  return ok;
+}
+
 int
 main (int argc, char **argv)
 {
@@ -293,14 +313,11 @@ main (int argc, char **argv)
   ev.tracker = gst_bin_get_by_name (GST_BIN (ev.pipeline), "ct");
   for (int i = 0; props != NULL && props[i] != NULL; i++) {
     gchar **kv = g_strsplit (props[i], "=", 2);
-    gboolean known = kv[1] != NULL && g_object_class_find_property
-        (G_OBJECT_GET_CLASS (ev.tracker), kv[0]) != NULL;
-    if (known)
-      gst_util_set_object_arg (G_OBJECT (ev.tracker), kv[0], kv[1]);
+    gboolean ok = kv[1] != NULL && set_property (ev.tracker, kv[0], kv[1]);
     g_strfreev (kv);
-    if (!known) {
+    if (!ok) {
       fprintf (stderr, "cornertrack-eval: --prop %s: no such cornertrack "
-          "property or no value\n", props[i]);
+          "property, no value, or a value outside its range\n", props[i]);
       goto out;
     }
   }
