@@ -44,11 +44,16 @@ ct_patch_histogram (const ct_binmap *map, float cx, float cy, float h,
     float *out)
 {
   memset (out, 0, CT_HIST_BINS * sizeof *out);
-  float total = accumulate (map, cx, cy, h, out, NULL);
+  ct_hist_normalise (out, accumulate (map, cx, cy, h, out, NULL));
+}
+
+void
+ct_hist_normalise (float *hist, float total)
+{
   if (total <= 0.0f)
     return;
   for (int u = 0; u < CT_HIST_BINS; u++)
-    out[u] /= total;
+    hist[u] /= total;
 }
 
 double

@@ -9,24 +9,42 @@
 #include <math.h>
 #include <string.h>
 
+/* The ellipse inscribed in a box: its centre, half-axes, and the pixels of
+ * the map it may cover. */
+typedef struct {
+  float cx, cy, ax, ay;
+  int x0, y0, x1, y1;
+} ellipse;
+
+static ellipse
+ellipse_of (const ct_binmap *map, ct_box b)
+{
+  ellipse e;
+  e.cx = b.x + b.w / 2;
+  e.cy = b.y + b.h / 2;
+  e.ax = b.w / 2;
+  e.ay = b.h / 2;
+  e.x0 = (int) fmaxf (ceilf (e.cx - e.ax), 0.0f);
+  e.y0 = (int) fmaxf (ceilf (e.cy - e.ay), 0.0f);
+  e.x1 = (int) fminf (floorf (e.cx + e.ax), (float) map->width - 1);
+  e.y1 = (int) fminf (floorf (e.cy + e.ay), (float) map->height - 1);
+  return e;
+}
+
 /* Adds the box's pixels to hist with the Epanechnikov profile over the
  * ellipse inscribed in it; returns the sum of the weights. */
 static float
 box_histogram (const ct_binmap *map, ct_box b, float *hist)
 {
-  float cx = b.x + b.w / 2, cy = b.y + b.h / 2;
-  float ax = b.w / 2, ay = b.h / 2;
-  if (!(ax > 0.5f && ay > 0.5f))
+  ellipse e = ellipse_of (map, b);
+  if (!(e.ax > 0.5f && e.ay > 0.5f))
     return 0.0f;
-  int x0 = (int) fmaxf (ceilf (cx - ax), 0.0f);
-  int y0 = (int) fmaxf (ceilf (cy - ay), 0.0f);
-  int x1 = (int) fminf (floorf (cx + ax), (float) map->width - 1);
-  int y1 = (int) fminf (floorf (cy + ay), (float) map->height - 1);
+  float cx = e.cx, cy = e.cy, ax = e.ax, ay = e.ay;
   float total = 0.0f;
-  for (int y = y0; y <= y1; y++) {
+  for (int y = e.y0; y <= e.y1; y++) {
     const uint16_t *row = map->bins + (size_t) y * map->width;
     float ny = (y - cy) / ay;
-    for (int x = x0; x <= x1; x++) {
+    for (int x = e.x0; x <= e.x1; x++) {
       float nx = (x - cx) / ax;
       float k = ct_epanechnikov (nx * nx + ny * ny);
       hist[row[x]] += k;
@@ -34,15 +52,6 @@ box_histogram (const ct_binmap *map, ct_box b, float *hist)
     }
   }
   return total;
-}
-
-static void
-normalise (float *hist, float total)
-{
-  if (total <= 0.0f)
-    return;
-  for (int u = 0; u < CT_HIST_BINS; u++)
-    hist[u] /= total;
 }
 
 /* The ring between b and b grown by margin on every side, unweighted. */
@@ -63,7 +72,7 @@ ring_histogram (const ct_binmap *map, ct_box b, float margin, float *hist)
       total += 1.0f;
     }
   }
-  normalise (hist, total);
+  ct_hist_normalise (hist, total);
 }
 
 void
@@ -86,7 +95,7 @@ ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
       model[u] *= least / scratch[u];
     total += model[u];
   }
-  normalise (model, total);
+  ct_hist_normalise (model, total);
 }
 
 double
@@ -94,7 +103,7 @@ ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
     float *scratch)
 {
   memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
-  normalise (scratch, box_histogram (map, b, scratch));
+  ct_hist_normalise (scratch, box_histogram (map, b, scratch));
   return ct_bhattacharyya (scratch, model);
 }
 
@@ -105,17 +114,13 @@ static bool
 shift_once (const ct_binmap *map, ct_box b, const float *model,
     const float *cand, float *nx_out, float *ny_out)
 {
-  float cx = b.x + b.w / 2, cy = b.y + b.h / 2;
-  float ax = b.w / 2, ay = b.h / 2;
-  int x0 = (int) fmaxf (ceilf (cx - ax), 0.0f);
-  int y0 = (int) fmaxf (ceilf (cy - ay), 0.0f);
-  int x1 = (int) fminf (floorf (cx + ax), (float) map->width - 1);
-  int y1 = (int) fminf (floorf (cy + ay), (float) map->height - 1);
+  ellipse e = ellipse_of (map, b);
+  float cx = e.cx, cy = e.cy, ax = e.ax, ay = e.ay;
   double sx = 0.0, sy = 0.0, sw = 0.0;
-  for (int y = y0; y <= y1; y++) {
+  for (int y = e.y0; y <= e.y1; y++) {
     const uint16_t *row = map->bins + (size_t) y * map->width;
     float ny = (y - cy) / ay;
-    for (int x = x0; x <= x1; x++) {
+    for (int x = e.x0; x <= e.x1; x++) {
       float nx = (x - cx) / ax;
       if (nx * nx + ny * ny >= 1.0f)
         continue;
@@ -137,12 +142,17 @@ shift_once (const ct_binmap *map, ct_box b, const float *model,
 
 ct_box
 ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
-    int max_iterations, float max_shift, float *scratch, double *rho)
+    int max_iterations, float max_shift, float *scratch, double *rho_start,
+    double *rho)
 {
   ct_box b = start;
+  if (max_iterations < 1)
+    *rho_start = ct_box_similarity (map, start, model, scratch);
   for (int it = 0; it < max_iterations; it++) {
     memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
-    normalise (scratch, box_histogram (map, b, scratch));
+    ct_hist_normalise (scratch, box_histogram (map, b, scratch));
+    if (it == 0)
+      *rho_start = ct_bhattacharyya (scratch, model);
     float nx, ny;
     if (!shift_once (map, b, model, scratch, &nx, &ny))
       break;

@@ -84,6 +84,9 @@ void ct_patch_histogram (const ct_binmap *map, float cx, float cy, float h,
 double ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy,
     float h, const float *ref, ct_hist_scratch *scratch);
 
+/* Divides the 512 bins of hist by total, when total is positive. */
+void ct_hist_normalise (float *hist, float total);
+
 /* Bhattacharyya coefficient sum_u sqrt(p_u q_u) of two dense histograms. */
 double ct_bhattacharyya (const float *p, const float *q);
 
@@ -107,10 +110,12 @@ double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
     float *scratch);
 
 /* Mean shift of start's centre towards model, at most max_iterations steps
- * and max_shift px on each axis; the box keeps its size. *rho: the
- * coefficient at the result. The bins must cover start grown by max_shift. */
+ * and max_shift px on each axis; the box keeps its size. *rho_start and
+ * *rho: the coefficients at start (from the first step's histogram) and at
+ * the result. The bins must cover start grown by max_shift. */
 ct_box ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
-    int max_iterations, float max_shift, float *scratch, double *rho);
+    int max_iterations, float max_shift, float *scratch, double *rho_start,
+    double *rho);
 
 /* Mean-shift steps at most per frame; it stops earlier once a step moves the
  * box less than half a pixel. */

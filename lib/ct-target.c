@@ -663,10 +663,9 @@ search_box (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
   ct_binmap_fill (obs->map, obs->frame, (int) floorf (b.x - reach) - 1,
       (int) floorf (b.y - reach) - 1, (int) ceilf (b.x + b.w + reach) + 2,
       (int) ceilf (b.y + b.h + reach) + 2);
-  double rho0 = ct_box_similarity (obs->map, b, tg->model, ctx->box_scratch);
-  double rho;
+  double rho0, rho;
   ct_box s = ct_mean_shift (obs->map, b, tg->model, CT_MEAN_SHIFT_STEPS,
-      reach, ctx->box_scratch, &rho);
+      reach, ctx->box_scratch, &rho0, &rho);
   tg->box_rho = rho0;
   /* A shift that gains less than this is the noise of a histogram over a
    * moving box, and would take a box its corners hold well off them (0.34

@@ -203,15 +203,17 @@ START_TEST (test_mean_shift_converges)
   ct_box truth = { 21.5f, 21.5f, 16, 16 };
   ct_box_model (&m, truth, 8.0f, model, scratch);
   ct_box start = { 27, 18, 16, 16 };
-  double rho0 = ct_box_similarity (&m, start, model, scratch), rho;
-  ct_box got = ct_mean_shift (&m, start, model, 20, 16.0f, scratch, &rho);
+  double rho0 = ct_box_similarity (&m, start, model, scratch), rho, first;
+  ct_box got = ct_mean_shift (&m, start, model, 20, 16.0f, scratch, &first,
+      &rho);
+  ck_assert_double_eq_tol (first, rho0, 1e-9);
   ck_assert_float_eq_tol (got.x, truth.x, 1.0f);
   ck_assert_float_eq_tol (got.y, truth.y, 1.0f);
   ck_assert_float_eq (got.w, start.w);
   ck_assert_double_gt (rho, rho0);
   ck_assert_double_ge (rho, 0.95);
   /* A shorter leash stops it max_shift px from the start on each axis. */
-  got = ct_mean_shift (&m, start, model, 20, 2.0f, scratch, &rho);
+  got = ct_mean_shift (&m, start, model, 20, 2.0f, scratch, &first, &rho);
   ck_assert_float_eq_tol (got.x, start.x - 2.0f, 1e-4f);
   ck_assert_float_eq_tol (got.y, start.y + 2.0f, 1e-4f);
 }
