@@ -577,42 +577,30 @@ stats_locked (GstCornerTrack * self)
 }
 
 /* Where each tracker property lives in ct_params: set and get go through
- * this table rather than a case each. */
-typedef enum
-{
-  FIELD_INT,
-  FIELD_DOUBLE,
-  FIELD_BOOLEAN,                /* an int field holding 0 or 1 */
-  FIELD_ENUM                    /* a ct_colour_search field */
-} field_kind;
+ * this table rather than a case each, the C type following from the
+ * property's: double, or int for int, boolean and enum properties. */
+G_STATIC_ASSERT (sizeof (ct_colour_search) == sizeof (int));
 
 static const struct
 {
   guint prop;
   gsize offset;
-  field_kind kind;
 } tracker_fields[] = {
-  {PROP_N_CORNERS, G_STRUCT_OFFSET (ct_params, n_corners), FIELD_INT},
-  {PROP_N_PARTICLES, G_STRUCT_OFFSET (ct_params, n_particles), FIELD_INT},
-  {PROP_ALPHA, G_STRUCT_OFFSET (ct_params, alpha), FIELD_DOUBLE},
-  {PROP_SIGMA, G_STRUCT_OFFSET (ct_params, sigma), FIELD_DOUBLE},
-  {PROP_TRA, G_STRUCT_OFFSET (ct_params, tra), FIELD_INT},
-  {PROP_PATCH_RADIUS, G_STRUCT_OFFSET (ct_params, patch_radius),
-      FIELD_DOUBLE},
-  {PROP_RESAMPLE_THRESHOLD, G_STRUCT_OFFSET (ct_params, resample_threshold),
-      FIELD_DOUBLE},
-  {PROP_PROPOSAL_CORRECTION, G_STRUCT_OFFSET (ct_params,
-          proposal_correction), FIELD_BOOLEAN},
-  {PROP_MAX_TARGETS, G_STRUCT_OFFSET (ct_params, max_targets), FIELD_INT},
-  {PROP_LOST_TIMEOUT, G_STRUCT_OFFSET (ct_params, lost_timeout), FIELD_INT},
-  {PROP_MAX_FEATURES, G_STRUCT_OFFSET (ct_params, klt.max_features),
-      FIELD_INT},
-  {PROP_COLOUR_SEARCH, G_STRUCT_OFFSET (ct_params, colour_search),
-      FIELD_ENUM},
-  {PROP_COLOUR_HOLD, G_STRUCT_OFFSET (ct_params, colour_hold), FIELD_DOUBLE},
-  {PROP_SCALE_GAIN, G_STRUCT_OFFSET (ct_params, scale_gain), FIELD_DOUBLE},
-  {PROP_DUPLICATE_IOU, G_STRUCT_OFFSET (ct_params, duplicate_iou),
-      FIELD_DOUBLE},
+  {PROP_N_CORNERS, G_STRUCT_OFFSET (ct_params, n_corners)},
+  {PROP_N_PARTICLES, G_STRUCT_OFFSET (ct_params, n_particles)},
+  {PROP_ALPHA, G_STRUCT_OFFSET (ct_params, alpha)},
+  {PROP_SIGMA, G_STRUCT_OFFSET (ct_params, sigma)},
+  {PROP_TRA, G_STRUCT_OFFSET (ct_params, tra)},
+  {PROP_PATCH_RADIUS, G_STRUCT_OFFSET (ct_params, patch_radius)},
+  {PROP_RESAMPLE_THRESHOLD, G_STRUCT_OFFSET (ct_params, resample_threshold)},
+  {PROP_PROPOSAL_CORRECTION, G_STRUCT_OFFSET (ct_params, proposal_correction)},
+  {PROP_MAX_TARGETS, G_STRUCT_OFFSET (ct_params, max_targets)},
+  {PROP_LOST_TIMEOUT, G_STRUCT_OFFSET (ct_params, lost_timeout)},
+  {PROP_MAX_FEATURES, G_STRUCT_OFFSET (ct_params, klt.max_features)},
+  {PROP_COLOUR_SEARCH, G_STRUCT_OFFSET (ct_params, colour_search)},
+  {PROP_COLOUR_HOLD, G_STRUCT_OFFSET (ct_params, colour_hold)},
+  {PROP_SCALE_GAIN, G_STRUCT_OFFSET (ct_params, scale_gain)},
+  {PROP_DUPLICATE_IOU, G_STRUCT_OFFSET (ct_params, duplicate_iou)},
 };
 
 /* Copies between a tracker property and its field; FALSE when prop_id is
@@ -625,30 +613,30 @@ tracker_field (ct_params * params, guint prop_id, GValue * value,
     if (tracker_fields[i].prop != prop_id)
       continue;
     gpointer field = G_STRUCT_MEMBER_P (params, tracker_fields[i].offset);
-    switch (tracker_fields[i].kind) {
-      case FIELD_INT:
-        if (set)
-          *(int *) field = g_value_get_int (value);
-        else
-          g_value_set_int (value, *(int *) field);
-        break;
-      case FIELD_DOUBLE:
+    switch (G_TYPE_FUNDAMENTAL (G_VALUE_TYPE (value))) {
+      case G_TYPE_DOUBLE:
         if (set)
           *(double *) field = g_value_get_double (value);
         else
           g_value_set_double (value, *(double *) field);
         break;
-      case FIELD_BOOLEAN:
+      case G_TYPE_BOOLEAN:
         if (set)
           *(int *) field = g_value_get_boolean (value);
         else
           g_value_set_boolean (value, *(int *) field);
         break;
-      case FIELD_ENUM:
+      case G_TYPE_ENUM:
         if (set)
-          *(ct_colour_search *) field = g_value_get_enum (value);
+          *(int *) field = g_value_get_enum (value);
         else
-          g_value_set_enum (value, *(ct_colour_search *) field);
+          g_value_set_enum (value, *(int *) field);
+        break;
+      default:
+        if (set)
+          *(int *) field = g_value_get_int (value);
+        else
+          g_value_set_int (value, *(int *) field);
         break;
     }
     return TRUE;
