@@ -14,6 +14,16 @@ defaults (void)
   return p;
 }
 
+/* The paper's filter alone, for the effects of its own values: the colour
+ * search would mask them. */
+static ct_params
+paper_filter (void)
+{
+  ct_params p = defaults ();
+  p.colour_search = CT_COLOUR_SEARCH_OFF;
+  return p;
+}
+
 static scene_result
 run_one (scene *s, const ct_params *p, int frames, const char *what)
 {
@@ -170,9 +180,7 @@ START_TEST (test_effect_proposal_correction)
    * likely; on a plain translation it spreads the estimate. Measured, not
    * assumed: docs/parameters.md reports the figures. */
   scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
-  ct_params p = defaults ();
-  /* The paper's filter alone: the colour search would mask the effect. */
-  p.colour_search = CT_COLOUR_SEARCH_OFF;
+  ct_params p = paper_filter ();
   p.proposal_correction = 0;
   scene_result off = run_one (s, &p, 100, "proposal correction off");
   p.proposal_correction = 1;
@@ -185,8 +193,7 @@ END_TEST
 START_TEST (test_effect_resample_threshold)
 {
   scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
-  ct_params p = defaults ();
-  p.colour_search = CT_COLOUR_SEARCH_OFF;
+  ct_params p = paper_filter ();
   double errors[3];
   double thresholds[3] = { 0.0, 2.0, 1000.0 };
   for (int i = 0; i < 3; i++) {
