@@ -1,4 +1,4 @@
-project('cornertrack', 'c', 'cpp',
+project('cornertrack', 'c',
   version : '0.1.0',
   license : 'LGPL-2.1-or-later',
   meson_version : '>= 1.0.0',
@@ -10,7 +10,6 @@ project('cornertrack', 'c', 'cpp',
   ])
 
 cc = meson.get_compiler('c')
-cxx = meson.get_compiler('cpp')
 add_project_arguments(cc.get_supported_arguments(['-Wshadow', '-Wstrict-prototypes',
     '-Wmissing-prototypes', '-Wno-unused-parameter']), language : 'c')
 add_project_arguments('-D_GNU_SOURCE', language : 'c')
@@ -18,23 +17,6 @@ add_project_arguments('-D_GNU_SOURCE', language : 'c')
 libm = cc.find_library('m', required : false)
 glib_dep = dependency('glib-2.0', version : '>= 2.74')
 gst_req = '>= 1.22'
-
-# Debian ships opencv4.pc only with the libopencv-dev metapackage, which pulls
-# in twenty modules we do not use; the three we need are found directly.
-opencv_dep = dependency('opencv4', version : '>= 4.6', required : false)
-if not opencv_dep.found()
-  opencv_inc = '/usr/include/opencv4'
-  if not cxx.has_header('opencv2/video/tracking.hpp', args : ['-I' + opencv_inc])
-    error('OpenCV 4 headers not found: install libopencv-video-dev')
-  endif
-  opencv_dep = declare_dependency(
-    compile_args : ['-I' + opencv_inc],
-    dependencies : [
-      cxx.find_library('opencv_core'),
-      cxx.find_library('opencv_imgproc'),
-      cxx.find_library('opencv_video'),
-    ])
-endif
 
 cdata = configuration_data()
 cdata.set_quoted('PACKAGE', meson.project_name())

@@ -4,12 +4,8 @@ track_file = executable('track-file', 'track-file.c',
 # The examples run on the demo clip as tests of the plugin layer.
 if get_option('tests').allowed()
   demo_clip = meson.project_source_root() / 'data' / 'pets09-s2l1-first200.avi'
-  example_env = environment()
-  example_env.set('GST_PLUGIN_PATH_1_0', plugin_build_dir)
-  example_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', gst_dep.get_variable('pluginsdir'))
-  example_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'registry.dat')
   test('example-c', track_file, args : [demo_clip, '498,157,31,75', '20'],
-    env : example_env, suite : 'plugin', depends : gstcornertrack)
+    env : plugin_test_env, suite : 'plugin', depends : gstcornertrack)
   # Debian's python3 carries GI; another one first on PATH may not. An
   # interpreter without the sanitizer runtime cannot load a sanitized plugin.
   gi_python = find_program('/usr/bin/python3', 'python3', required : false)
@@ -17,6 +13,6 @@ if get_option('tests').allowed()
     test('example-python', gi_python,
       args : [meson.current_source_dir() / 'track_file.py', demo_clip,
         '498,157,31,75', '20'],
-      env : example_env, suite : 'plugin', depends : gstcornertrack)
+      env : plugin_test_env, suite : 'plugin', depends : gstcornertrack)
   endif
 endif

@@ -5,6 +5,7 @@
  * input format, and a frame gives the same tracks as RGB or as I420. */
 #include "ct-private.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -176,6 +177,25 @@ ct_binmap_fill (ct_binmap *map, const ct_frame *f, int x0, int y0, int x1,
       for (int y = py0; y < py1; y++)
         fill_row (f, y, px0, px1, map->bins + (size_t) y * map->width);
     }
+}
+
+/* floor (v) + offset as an int, for v clamped to [-1, limit + 1] first so
+ * that no box, however large or far, overflows the cast. */
+static int
+clamped_edge (float v, int limit, bool up, int offset)
+{
+  /* fmaxf takes -1 over a NaN too. */
+  float c = fminf (fmaxf (v, -1.0f), (float) limit + 1.0f);
+  return (int) (up ? ceilf (c) : floorf (c)) + offset;
+}
+
+void
+ct_binmap_fill_box (ct_binmap *map, const ct_frame *f, ct_box b)
+{
+  ct_binmap_fill (map, f, clamped_edge (b.x, map->width, false, -1),
+      clamped_edge (b.y, map->height, false, -1),
+      clamped_edge (b.x + b.w, map->width, true, 2),
+      clamped_edge (b.y + b.h, map->height, true, 2));
 }
 
 ct_status

@@ -7,14 +7,34 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "ct-box.h"
+#include "ct-klt.h"
 #include "ct-tracker.h"
-#include "klt/ct-klt.h"
 
 #define CT_HIST_BINS 512 /* RGB 8x8x8, sec. 5 */
 
 typedef struct {
   float x, y;
 } ct_pt;
+
+/* ---- box helpers (ct-box.c), beside the public ones of ct-box.h ---- */
+
+bool ct_box_contains (const ct_box *b, float x, float y);
+
+/* b with margin px added on every side. */
+ct_box ct_box_grow (ct_box b, float margin);
+
+/* The bounding box of n points, grown by margin. */
+ct_box ct_box_bounds (const ct_pt *pts, size_t n, float margin);
+
+/* The share of b's area inside the frame; 0 for an empty box. */
+float ct_box_visible_fraction (ct_box b, int width, int height);
+
+/* True when b's centre lies inside the frame. */
+bool ct_box_centre_inside (ct_box b, int width, int height);
+
+/* Median of v[0..n), reordering v. */
+float ct_median (float *v, int n);
 
 /* ---- frame: colour bin map (ct-frame.c) ---- */
 
@@ -46,6 +66,10 @@ void ct_yuv_to_rgb (int y, int u, int v, int rgb[3]);
  * fills the blocks there not yet filled since ct_binmap_new_frame(). */
 void ct_binmap_fill (ct_binmap *map, const ct_frame *frame, int x0, int y0,
     int x1, int y1);
+
+/* ct_binmap_fill over box b, with a pixel of slack on each side: b may be
+ * any size and lie anywhere, it is clamped to the map first. */
+void ct_binmap_fill_box (ct_binmap *map, const ct_frame *frame, ct_box b);
 
 /* Allocates bins and stamps for width x height; false on failure (the map
  * is then left as it was). */
@@ -121,10 +145,6 @@ ct_box ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
  * box less than half a pixel. */
 #define CT_MEAN_SHIFT_STEPS 20
 
-/* The gain in Bhattacharyya coefficient a colour search must make for the
- * box to move (ct-target.c). */
-#define CT_COLOUR_SEARCH_MARGIN 0.01
-
 /* ---- shape likelihood (ct-shape.c), eq. 6-8 ---- */
 
 /* Eq. 6: s = sum_j exp(-|z_j - x|^2 / scale^2) over the observed corners. */
@@ -172,16 +192,12 @@ void ct_systematic_resample (const double *w, int n_particles, ct_rng *rng,
 
 /* ---- proposal (ct-proposal.c), eq. 5 and the prior of eq. 1 ---- */
 
-/* The branch of eq. 5 a corner uses this frame, and its Gaussian. */
-typedef enum {
-  CT_CASE_KLT,     /* N(x_{k-1} + KLT_i, sigma^2) */
-  CT_CASE_AR2,     /* N(x_{k-1} + v_{k-1} T, 2 sigma^2) */
-  CT_CASE_FEATURE  /* N(z_k(s), sigma^2): re-associated */
-} ct_case;
-
+/* The branch of eq. 5 a corner takes this frame (ct_corner_mode: KLT,
+ * AR2, OCCLUDED, whose draw is AR2's, or REASSOCIATED), and its Gaussian. */
 typedef struct {
-  ct_case kase;
-  float mx, my; /* added to x_{k-1} (KLT, AR2) or absolute (FEATURE) */
+  ct_corner_mode mode;
+  float mx, my; /* added to x_{k-1} (KLT, AR2, OCCLUDED) or absolute
+                 * (REASSOCIATED: the new feature's position) */
   float var;    /* per coordinate */
 } ct_corner_proposal;
 
@@ -192,20 +208,28 @@ double ct_proposal_draw (const ct_corner_proposal *pr, ct_pt prev,
 /* log of the 2-D isotropic Gaussian density N(d; 0, var I) at offset d. */
 double ct_log_gauss2 (double dx, double dy, double var);
 
+/* True when the proposal jumps to a feature instead of moving from x_{k-1}:
+ * the prior's window does not bound it. */
+static inline bool
+ct_proposal_jumps (const ct_corner_proposal *pr)
+{
+  return pr->mode == CT_MODE_REASSOCIATED;
+}
+
 /* The uniform windowed prior of eq. 1: true when every corner that does not
  * jump to a feature moved at most window px. */
 bool ct_prior_inside (const ct_pt *prev, const ct_pt *cur,
     const ct_corner_proposal *pr, int n, double window);
 
-/* ---- per-corner association state and targets (ct-target.c) ---- */
+/* ---- targets (ct-target.c) ---- */
 
+/* What a corner is associated with, across frames. */
 typedef struct {
   uint32_t feature;  /* associated KLT feature id, 0 for none */
   int lost_frames;   /* k - k_lost: frames without an associated feature */
   float vx, vy;      /* last KLT displacement, v_{k-1}(i) T of eq. 5 */
   bool has_motion;   /* vx, vy were measured (the corner was followed) */
-  ct_corner_mode mode;
-} ct_corner_state;
+} ct_corner_assoc;
 
 typedef enum {
   CT_TARGET_FREE,
@@ -213,31 +237,44 @@ typedef enum {
   CT_TARGET_ACTIVE
 } ct_target_phase;
 
+/* One target slot; every array is allocated once, for n_particles and
+ * n_corners. */
 typedef struct {
   ct_target_phase phase;
   uint32_t id;
   ct_box box;        /* current box; for a pending target, the initial one */
+
+  /* The particle filter (ct-particles.c). */
   ct_pt *particles;  /* n_particles * n_corners */
   ct_pt *spare;      /* the same size, for proposals and resampling */
-  double *logw, *w;
+  double *logw;      /* log weights between steps */
+  double *w;         /* normalised weights */
+  double *logw_free; /* this step's log weights before the prior's window,
+                      * for when the window rejects every particle */
   double *logq;      /* log q of each particle's last draw */
   int *index;        /* max (n_particles, n_corners) */
   ct_pt *est;        /* n_corners: x*_k */
-  ct_corner *pub;    /* n_corners: what ct_track.corners points at */
-  ct_corner_state *cs;
-  ct_corner_proposal *prop;
+  ct_pt *prev;       /* n_corners: x*_{k-1}, for the box update */
+  int resamples;     /* resampling steps so far, for tests */
+
+  /* The corners (ct-associate.c). */
+  ct_corner_assoc *assoc;
+  ct_corner_proposal *proposal;
+  ct_corner *published; /* n_corners: what ct_track.corners points at */
+  bool *visible;     /* n_corners scratch: outside every occlusion area */
+  bool *followed;    /* n_corners scratch: moved by KLT this frame */
+
+  /* Appearance. */
   float *ref;        /* n_corners * 512: H*_{k-1}, colour reference */
   float *model;      /* 512: the whole box's colour, for the box search */
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
-  bool *visible;     /* n_corners scratch */
-  ct_pt *prev;       /* n_corners: x*_{k-1}, for the box update */
+
   float box_vx, box_vy; /* the box's last measured motion, px per frame */
   float confidence;
   ct_track_state state;
   int age, since_confident, lost_streak;
   bool duplicate;       /* on the same object as a better-matching target */
   int duplicate_streak;
-  int resamples;     /* resampling steps so far, for tests */
 } ct_target;
 
 /* The frame as every target sees it in one step. */
@@ -264,17 +301,6 @@ typedef struct {
   float *box_scratch;      /* CT_HIST_BINS floats */
 } ct_step_ctx;
 
-/* Median of v[0..n), reordering v. */
-float ct_median (float *v, int n);
-
-/* Binary search of a feature id in the sorted feature array. */
-const ct_klt_feature *ct_find_feature (const ct_observation *obs,
-    uint32_t id);
-
-bool ct_box_contains (const ct_box *b, float x, float y);
-float ct_box_iou (ct_box a, ct_box b);
-bool ct_in_occlusion (const ct_step_ctx *ctx, float x, float y);
-
 /* Allocates a target slot's arrays for p; false on allocation failure. */
 bool ct_target_alloc (ct_target *tg, const ct_params *p);
 void ct_target_release (ct_target *tg);
@@ -283,13 +309,50 @@ void ct_target_release (ct_target *tg);
 void ct_target_init (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
 
-/* Chooses each corner's branch of eq. 5 and updates its association. */
+/* One frame of an active target: association, the particle filter, the
+ * box, its colour search and the track state. */
+void ct_target_step (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx);
+
+/* Copies the estimate and each corner's mode into tg->published. */
+void ct_target_publish_corners (ct_target *tg, int n);
+
+/* ---- association (ct-associate.c), the choice of eq. 5's branch ---- */
+
+/* A feature a corner may take: tracked, or detected this frame. */
+bool ct_feature_live (const ct_klt_feature *f);
+
+/* Binary search of a feature id in the sorted feature array. */
+const ct_klt_feature *ct_find_feature (const ct_observation *obs,
+    uint32_t id);
+
+/* True when (x, y) lies in another target's box, an occlusion area O. */
+bool ct_in_occlusion (const ct_step_ctx *ctx, float x, float y);
+
+/* True when a corner of tg (its first n) or of another target holds id. */
+bool ct_feature_taken (const ct_target *tg, int n, const ct_step_ctx *ctx,
+    uint32_t id);
+
+/* Chooses each corner's branch of eq. 5 into tg->proposal and updates its
+ * association. */
 void ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
 
-/* One particle filter step of an active target. */
-void ct_target_step (ct_target *tg, const ct_observation *obs,
+/* ---- the particle step (ct-particles.c), eq. 1, 2 and sec. 4.3 ---- */
+
+/* Draws every particle from tg->proposal, weighs it (eq. 1 with eq. 10),
+ * estimates x*_k into tg->est and resamples when it spreads. */
+void ct_particles_step (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
+
+/* Sets every particle's weight to 1 / n_particles. */
+void ct_particles_reset_weights (ct_target *tg, int n_particles);
+
+/* Fills the bin map around n points, with room for patches of radius h. */
+void ct_fill_bins_around (const ct_observation *obs, const ct_pt *pts,
+    size_t n, float h);
+
+/* ---- the box (ct-follow.c) ---- */
 
 /* Moves a box with its corners: the median displacement and the median ratio
  * of pairwise distances of the corners marked in use (CT_SCALE_MIN_PAIRS
@@ -301,8 +364,21 @@ ct_box ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
 
 #define CT_SCALE_MIN_PAIRS 6
 
+/* The target's box after its particle step: it follows the corners KLT
+ * followed (tg->followed), or coasts on its last velocity when fewer than
+ * CT_BOX_MIN_FOLLOWED were. Returns how many were followed. */
+int ct_target_follow_box (ct_target *tg, const ct_params *p);
+
 /* Fewer corners than this followed by KLT and the box coasts on its own last
  * velocity instead (an AR(2) on the box, as eq. 5 does for one corner). */
 #define CT_BOX_MIN_FOLLOWED 1
+
+/* ---- the box's colour search (ct-colour-search.c) ---- */
+
+/* Mean shift of tg's box towards tg->model, when ct_params.colour_search
+ * asks for it given followed corners; on a better match the box, the
+ * corners and their particles move together. Sets tg->box_rho. */
+void ct_target_search_box (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, int followed);
 
 #endif

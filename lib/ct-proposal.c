@@ -1,5 +1,5 @@
 /* Drawing from the mixed proposal of eq. 5 and the uniform windowed prior of
- * eq. 1; which branch a corner takes is decided in ct-target.c. */
+ * eq. 1; which branch a corner takes is decided in ct-associate.c. */
 #include "ct-private.h"
 
 #include <math.h>
@@ -17,7 +17,7 @@ ct_proposal_draw (const ct_corner_proposal *pr, ct_pt prev, ct_rng *rng,
   double sd = sqrt (pr->var);
   double nx = ct_rng_gaussian (rng) * sd, ny = ct_rng_gaussian (rng) * sd;
   double mx = pr->mx, my = pr->my;
-  if (pr->kase != CT_CASE_FEATURE) {
+  if (!ct_proposal_jumps (pr)) {
     mx += prev.x;
     my += prev.y;
   }
@@ -32,7 +32,7 @@ ct_prior_inside (const ct_pt *prev, const ct_pt *cur,
 {
   double w2 = window * window;
   for (int i = 0; i < n; i++) {
-    if (pr[i].kase == CT_CASE_FEATURE)
+    if (ct_proposal_jumps (&pr[i]))
       continue;
     double dx = cur[i].x - prev[i].x, dy = cur[i].y - prev[i].y;
     if (dx * dx + dy * dy > w2)

@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "ct-error-private.h"
+#include "ct-sort.h"
 
 struct ct_tracker {
   ct_params p;
@@ -190,6 +191,12 @@ suppress_duplicates (ct_tracker *t)
   }
 }
 
+static bool
+id_less (const void *a, const void *b)
+{
+  return ((const ct_track *) a)->id < ((const ct_track *) b)->id;
+}
+
 static void
 publish (ct_tracker *t)
 {
@@ -198,15 +205,11 @@ publish (ct_tracker *t)
     const ct_target *tg = &t->targets[i];
     if (tg->phase != CT_TARGET_ACTIVE)
       continue;
-    ct_track tr = { tg->id, tg->box, t->p.n_corners, tg->pub, tg->confidence,
-      tg->state, tg->age, tg->since_confident };
-    int j = n++;
-    while (j > 0 && t->tracks[j - 1].id > tr.id) {
-      t->tracks[j] = t->tracks[j - 1];
-      j--;
-    }
-    t->tracks[j] = tr;
+    ct_track tr = { tg->id, tg->box, t->p.n_corners, tg->published,
+      tg->confidence, tg->state, tg->age, tg->since_confident };
+    t->tracks[n++] = tr;
   }
+  ct_sort (t->tracks, (size_t) n, sizeof *t->tracks, id_less);
   t->n_tracks = n;
 }
 
@@ -320,8 +323,8 @@ context_for (ct_tracker *t, int self, ct_step_ctx *ctx)
       continue;
     t->occluders[ctx->n_occluders++] = t->boxes[i];
     for (int c = 0; c < t->p.n_corners; c++)
-      if (o->cs[c].feature != 0)
-        t->taken[ctx->n_taken++] = o->cs[c].feature;
+      if (o->assoc[c].feature != 0)
+        t->taken[ctx->n_taken++] = o->assoc[c].feature;
   }
 }
 
@@ -348,9 +351,7 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
     t->boxes[i] = tg->box;
     if (tg->phase == CT_TARGET_FREE)
       continue;
-    ct_box r = { tg->box.x - margin, tg->box.y - margin,
-      tg->box.w + 2 * margin, tg->box.h + 2 * margin };
-    t->regions[n_regions++] = r;
+    t->regions[n_regions++] = ct_box_grow (tg->box, margin);
   }
   if (n_regions == 0) {
     /* Nothing to follow: the next target starts from a fresh detection. */

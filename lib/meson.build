@@ -1,34 +1,66 @@
+# The one C++ file: the KLT shim over OpenCV.
+add_languages('cpp', native : false)
+cxx = meson.get_compiler('cpp')
+
+# Debian ships opencv4.pc only with the libopencv-dev metapackage, which pulls
+# in twenty modules we do not use; the three we need are found directly.
+opencv_dep = dependency('opencv4', version : '>= 4.6', required : false)
+if not opencv_dep.found()
+  opencv_inc = '/usr/include/opencv4'
+  if not cxx.has_header('opencv2/video/tracking.hpp', args : ['-I' + opencv_inc])
+    error('OpenCV 4 headers not found: install libopencv-video-dev')
+  endif
+  opencv_dep = declare_dependency(
+    compile_args : ['-I' + opencv_inc],
+    dependencies : [
+      cxx.find_library('opencv_core'),
+      cxx.find_library('opencv_imgproc'),
+      cxx.find_library('opencv_video'),
+    ])
+endif
+
 ct_public_headers = files(
-  'cornertrack.h',
-  'ct-error.h',
-  'ct-image.h',
-  'ct-params.h',
-  'ct-rng.h',
-  'ct-tracker.h',
+  'include/cornertrack/cornertrack.h',
+  'include/cornertrack/ct-box.h',
+  'include/cornertrack/ct-error.h',
+  'include/cornertrack/ct-image.h',
+  'include/cornertrack/ct-klt.h',
+  'include/cornertrack/ct-params.h',
+  'include/cornertrack/ct-rng.h',
+  'include/cornertrack/ct-tracker.h',
 )
 
 ct_sources = files(
+  'ct-associate.c',
+  'ct-box.c',
   'ct-colour.c',
-  'ct-meanshift.c',
+  'ct-colour-search.c',
   'ct-error.c',
   'ct-estimate.c',
+  'ct-follow.c',
   'ct-frame.c',
   'ct-init.c',
+  'ct-meanshift.c',
   'ct-params.c',
+  'ct-particles.c',
   'ct-proposal.c',
   'ct-rng.c',
   'ct-shape.c',
+  'ct-sort.c',
   'ct-target.c',
   'ct-tracker.c',
   'klt/ct-klt.cpp',
 )
 
-ct_inc = include_directories('.', 'klt')
+# Users of the library see the public headers only, both as
+# <cornertrack/cornertrack.h> and as "cornertrack.h".
+ct_public_inc = include_directories('include', 'include/cornertrack')
+ct_private_inc = include_directories('.')
 
 # The tests reach the internals through this static build of the same code;
 # the shared library exports only the public API (cornertrack.map).
 ct_core = static_library('cornertrack-core', ct_sources,
-  include_directories : ct_inc,
+  include_directories : [ct_public_inc, ct_private_inc],
   dependencies : [opencv_dep, libm],
   pic : true)
 
@@ -42,11 +74,10 @@ libcornertrack = library('cornertrack',
   install : true)
 
 install_headers(ct_public_headers, subdir : 'cornertrack')
-install_headers('klt/ct-klt.h', subdir : 'cornertrack/klt')
 
 cornertrack_dep = declare_dependency(
   link_with : libcornertrack,
-  include_directories : ct_inc,
+  include_directories : ct_public_inc,
   dependencies : [libm])
 
 pkg = import('pkgconfig')
@@ -57,5 +88,5 @@ pkg.generate(libcornertrack,
 
 cornertrack_internal_dep = declare_dependency(
   link_with : ct_core,
-  include_directories : ct_inc,
+  include_directories : [ct_public_inc, ct_private_inc],
   dependencies : [opencv_dep, libm])

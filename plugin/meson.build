@@ -1,4 +1,5 @@
 plugins_install_dir = get_option('libdir') / 'gstreamer-1.0'
+plugin_build_dir = meson.current_build_dir()
 
 gstcornertrack = shared_module('gstcornertrack',
   'plugin.c',
@@ -14,4 +15,15 @@ gstcornertrack = shared_module('gstcornertrack',
   install : true,
   install_dir : plugins_install_dir)
 
-plugin_build_dir = meson.current_build_dir()
+
+# `meson devenv -C build` finds the plugin in the build tree.
+devenv = environment()
+devenv.prepend('GST_PLUGIN_PATH', plugin_build_dir)
+meson.add_devenv(devenv)
+
+# Every test that loads the plugin: ours from the build tree, the system's
+# for everything else, and a registry of the tests' own.
+plugin_test_env = environment()
+plugin_test_env.set('GST_PLUGIN_PATH_1_0', plugin_build_dir)
+plugin_test_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', gst_dep.get_variable('pluginsdir'))
+plugin_test_env.set('GST_REGISTRY_1_0', meson.project_build_root() / 'tests' / 'registry.dat')

@@ -6,6 +6,7 @@ rect_iou and center_error are the OTB experiment's own.
 Both scripts/evaluate.py and tests/accuracy.py use this module.
 """
 import os
+import re
 
 import numpy as np
 
@@ -13,13 +14,47 @@ DATA = os.environ.get(
     "CT_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "shared",
                             "data"))
 
-# name -> (folder, image pattern or video, first frame, last frame)
-SINGLE = {
-    "otb_crossing": ("otb_crossing", "img/%04d.jpg"),
-    "vot_bag": ("vot_bag", "img/%08d.jpg"),
-    "vot2015_ball1": ("vot2015_ball1", "img/%08d.jpg"),
-}
-MULTI = {"pets09_s2l1": ("pets09_s2l1", "vtest.avi", 400)}
+
+
+def _frames(base):
+    """The frames of a sequence folder: an image pattern (img/%0Nd.ext from
+    the first file's name) or the one video file; None when neither."""
+    img = os.path.join(base, "img")
+    if os.path.isdir(img):
+        names = sorted(os.listdir(img))
+        m = names and re.fullmatch(r"(\d+)\.(jpg|jpeg|png)", names[0])
+        if m:
+            return f"img/%0{len(m.group(1))}d.{m.group(2)}"
+    for name in sorted(os.listdir(base)):
+        if name.endswith((".avi", ".mp4", ".mkv", ".webm", ".mov")):
+            return name
+    return None
+
+
+def discover(data=None):
+    """Every sequence folder of data (../shared/data): single-target ones
+    (gt.txt of x,y,w,h rows) as {name: (folder, frames)} and multi-target ones
+    (MOTChallenge gt.txt) as {name: (folder, frames, last ground-truth
+    frame)}, each sorted by name. No list to keep up to date."""
+    data = data or DATA
+    single, multi = {}, {}
+    if not os.path.isdir(data):
+        return single, multi
+    for name in sorted(os.listdir(data)):
+        base = os.path.join(data, name)
+        gt = os.path.join(base, "gt.txt")
+        frames = _frames(base) if os.path.isfile(gt) else None
+        if frames is None:
+            continue
+        rows = np.loadtxt(gt, delimiter=",", ndmin=2)
+        if rows.shape[1] == 4:
+            single[name] = (name, frames)
+        elif rows.shape[1] >= 6:
+            multi[name] = (name, frames, int(rows[:, 0].max()))
+    return single, multi
+
+
+SINGLE, MULTI = discover()
 
 
 def read_rows(path):

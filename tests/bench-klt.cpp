@@ -12,7 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
-#include "klt/ct-klt.h"
+#include "ct-klt.h"
 #include "scene.h"
 
 using clock_type = std::chrono::steady_clock;

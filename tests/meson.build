@@ -39,18 +39,10 @@ benchmark('klt', bench_klt, timeout : 1800)
 
 gstcheck_dep = dependency('gstreamer-check-1.0', version : gst_req,
   required : false)
-if build_plugin
-  # Our plugin from the build tree, the system's for everything else, and a
-  # registry of the tests' own.
-  plugin_env = environment()
-  plugin_env.set('GST_PLUGIN_PATH_1_0', plugin_build_dir)
-  plugin_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', gst_dep.get_variable('pluginsdir'))
-  plugin_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'registry.dat')
-endif
 if build_plugin and gstcheck_dep.found()
   test('element', executable('test-element', 'test-element.c',
       dependencies : [scene_dep, gstcheck_dep, gstvideo_dep, libm]),
-    env : plugin_env, suite : 'plugin', depends : gstcornertrack,
+    env : plugin_test_env, suite : 'plugin', depends : gstcornertrack,
     timeout : 300)
 endif
 
@@ -64,7 +56,7 @@ if build_plugin
       cornertrack_eval.full_path(),
       meson.project_source_root() / 'data' / 'pets09-s2l1-first200.avi',
       meson.current_build_dir() / 'eval-cli'],
-    env : plugin_env, suite : 'plugin',
+    env : plugin_test_env, suite : 'plugin',
     depends : [cornertrack_eval, gstcornertrack], timeout : 300)
 endif
 

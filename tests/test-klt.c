@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "ct-check.h"
-#include "klt/ct-klt.h"
+#include "ct-klt.h"
 #include "scene.h"
 
 #define W 320

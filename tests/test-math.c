@@ -393,10 +393,10 @@ END_TEST
 /* ---- proposal, eq. 5, and the prior window of eq. 1 ---- */
 
 static void
-proposal_moments (ct_case kase, float mx, float my, float var, ct_pt prev,
+proposal_moments (ct_corner_mode mode, float mx, float my, float var, ct_pt prev,
     float want_x, float want_y)
 {
-  ct_corner_proposal pr = { kase, mx, my, var };
+  ct_corner_proposal pr = { mode, mx, my, var };
   ct_rng r;
   ct_rng_seed (&r, 21);
   enum { N = 40000 };
@@ -418,10 +418,10 @@ proposal_moments (ct_case kase, float mx, float my, float var, ct_pt prev,
 START_TEST (test_proposal_branches)
 {
   ct_pt prev = { 100, 50 };
-  proposal_moments (CT_CASE_KLT, 2.5f, -1.0f, 1.0f, prev, 102.5f, 49.0f);
-  proposal_moments (CT_CASE_AR2, 1.0f, 1.0f, 2.0f, prev, 101.0f, 51.0f);
+  proposal_moments (CT_MODE_KLT, 2.5f, -1.0f, 1.0f, prev, 102.5f, 49.0f);
+  proposal_moments (CT_MODE_AR2, 1.0f, 1.0f, 2.0f, prev, 101.0f, 51.0f);
   /* Re-association is centred on the feature, not on the last state. */
-  proposal_moments (CT_CASE_FEATURE, 7.0f, 8.0f, 1.0f, prev, 7.0f, 8.0f);
+  proposal_moments (CT_MODE_REASSOCIATED, 7.0f, 8.0f, 1.0f, prev, 7.0f, 8.0f);
   ck_assert_double_eq_tol (ct_log_gauss2 (0, 0, 1.0), -log (2 * M_PI), 1e-12);
   ck_assert_double_eq_tol (ct_log_gauss2 (1, 1, 2.0),
       -0.5 - log (4 * M_PI), 1e-12);
@@ -432,12 +432,12 @@ START_TEST (test_prior_window)
 {
   ct_pt prev[2] = { { 0, 0 }, { 0, 0 } };
   ct_pt cur[2] = { { 3, 4 }, { 100, 100 } };
-  ct_corner_proposal pr[2] = { { CT_CASE_KLT, 0, 0, 1 },
-    { CT_CASE_FEATURE, 100, 100, 1 } };
+  ct_corner_proposal pr[2] = { { CT_MODE_KLT, 0, 0, 1 },
+    { CT_MODE_REASSOCIATED, 100, 100, 1 } };
   /* Corner 0 moved 5 px; corner 1 jumped to a feature and is not bound. */
   ck_assert (ct_prior_inside (prev, cur, pr, 2, 5.0));
   ck_assert (!ct_prior_inside (prev, cur, pr, 2, 4.9));
-  pr[1].kase = CT_CASE_AR2;
+  pr[1].mode = CT_MODE_AR2;
   ck_assert (!ct_prior_inside (prev, cur, pr, 2, 5.0));
 }
 END_TEST

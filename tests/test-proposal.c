@@ -38,10 +38,10 @@ setup (void)
   for (int i = 0; i < N_CORNERS; i++) {
     tg.est[i].x = 100.0f + 20.0f * (i % 2);
     tg.est[i].y = 100.0f + 20.0f * (i / 2);
-    tg.cs[i].feature = 10 + i;
-    tg.cs[i].vx = 2.0f;
-    tg.cs[i].has_motion = true;
-    tg.cs[i].lost_frames = 0;
+    tg.assoc[i].feature = 10 + i;
+    tg.assoc[i].vx = 2.0f;
+    tg.assoc[i].has_motion = true;
+    tg.assoc[i].lost_frames = 0;
   }
   ct_box b = { 90, 90, 40, 40 };
   tg.box = b;
@@ -77,11 +77,10 @@ START_TEST (test_tracked_feature_uses_klt)
   ct_observation obs = observe (f, 4);
   ct_target_choose_proposals (&tg, &obs, &ctx);
   for (int i = 0; i < 4; i++) {
-    ck_assert_int_eq (tg.prop[i].kase, CT_CASE_KLT);
-    ck_assert_float_eq (tg.prop[i].mx, 2.1f);
-    ck_assert_float_eq (tg.prop[i].var, 1.0f);
-    ck_assert_int_eq (tg.cs[i].mode, CT_MODE_KLT);
-    ck_assert_float_eq (tg.cs[i].vx, 2.1f);
+    ck_assert_int_eq (tg.proposal[i].mode, CT_MODE_KLT);
+    ck_assert_float_eq (tg.proposal[i].mx, 2.1f);
+    ck_assert_float_eq (tg.proposal[i].var, 1.0f);
+    ck_assert_float_eq (tg.assoc[i].vx, 2.1f);
   }
 }
 END_TEST
@@ -98,12 +97,11 @@ START_TEST (test_lost_feature_uses_ar2_until_tra)
   ct_observation obs = observe (f, 4);
   for (int k = 1; k < params.tra; k++) {
     ct_target_choose_proposals (&tg, &obs, &ctx);
-    ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
-    ck_assert_float_eq (tg.prop[0].mx, 2.0f);
-    ck_assert_float_eq (tg.prop[0].var, 2.0f);
-    ck_assert_int_eq (tg.cs[0].mode, CT_MODE_AR2);
-    ck_assert_int_eq (tg.cs[0].lost_frames, k);
-    ck_assert_uint_eq (tg.cs[0].feature, 0);
+    ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
+    ck_assert_float_eq (tg.proposal[0].mx, 2.0f);
+    ck_assert_float_eq (tg.proposal[0].var, 2.0f);
+    ck_assert_int_eq (tg.assoc[0].lost_frames, k);
+    ck_assert_uint_eq (tg.assoc[0].feature, 0);
   }
 }
 END_TEST
@@ -122,19 +120,18 @@ START_TEST (test_occluded_corner_uses_ar2)
   f[3].dx = -5.0f; /* the occluder's motion */
   ct_observation obs = observe (f, 4);
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[3].kase, CT_CASE_AR2);
-  ck_assert_float_eq (tg.prop[3].mx, 2.0f);
-  ck_assert_float_eq (tg.prop[3].var, 2.0f);
-  ck_assert_int_eq (tg.cs[3].mode, CT_MODE_OCCLUDED);
-  ck_assert_uint_eq (tg.cs[3].feature, 0);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_KLT);
+  ck_assert_int_eq (tg.proposal[3].mode, CT_MODE_OCCLUDED);
+  ck_assert_float_eq (tg.proposal[3].mx, 2.0f);
+  ck_assert_float_eq (tg.proposal[3].var, 2.0f);
+  ck_assert_uint_eq (tg.assoc[3].feature, 0);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_KLT);
 }
 END_TEST
 
 START_TEST (test_reassociation_after_tra)
 {
-  tg.cs[0].feature = 0;
-  tg.cs[0].lost_frames = params.tra - 1;
+  tg.assoc[0].feature = 0;
+  tg.assoc[0].lost_frames = params.tra - 1;
   ct_klt_feature f[6];
   for (int i = 1; i < 4; i++)
     f[i - 1] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
@@ -149,20 +146,19 @@ START_TEST (test_reassociation_after_tra)
       CT_FEATURE_TRACKED);
   ct_observation obs = observe (f, 6);
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_FEATURE);
-  ck_assert_float_eq (tg.prop[0].mx, f[5].x);
-  ck_assert_float_eq (tg.prop[0].my, f[5].y);
-  ck_assert_float_eq (tg.prop[0].var, 1.0f);
-  ck_assert_uint_eq (tg.cs[0].feature, 22);
-  ck_assert_int_eq (tg.cs[0].lost_frames, 0);
-  ck_assert_int_eq (tg.cs[0].mode, CT_MODE_REASSOCIATED);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_REASSOCIATED);
+  ck_assert_float_eq (tg.proposal[0].mx, f[5].x);
+  ck_assert_float_eq (tg.proposal[0].my, f[5].y);
+  ck_assert_float_eq (tg.proposal[0].var, 1.0f);
+  ck_assert_uint_eq (tg.assoc[0].feature, 22);
+  ck_assert_int_eq (tg.assoc[0].lost_frames, 0);
 }
 END_TEST
 
 START_TEST (test_no_reassociation_in_occlusion)
 {
-  tg.cs[0].feature = 0;
-  tg.cs[0].lost_frames = params.tra;
+  tg.assoc[0].feature = 0;
+  tg.assoc[0].lost_frames = params.tra;
   ct_klt_feature f[4];
   for (int i = 1; i < 4; i++)
     f[i - 1] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
@@ -175,17 +171,16 @@ START_TEST (test_no_reassociation_in_occlusion)
   ctx.n_occluders = 1;
   ct_observation obs = observe (f, 4);
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
-  ck_assert_int_eq (tg.cs[0].mode, CT_MODE_AR2);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
   /* A feature another target holds is refused too. */
   ctx.n_occluders = 0;
   taken[0] = 22;
   ctx.n_taken = 1;
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
   ctx.n_taken = 0;
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_FEATURE);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_REASSOCIATED);
 }
 END_TEST
 
@@ -193,8 +188,8 @@ START_TEST (test_feature_in_box_after_long_loss)
 {
   /* No similar feature for 2 Tra frames: a Gaussian on a live feature in the
    * box, the one farthest from the other corners. */
-  tg.cs[0].feature = 0;
-  tg.cs[0].lost_frames = 2 * params.tra - 1;
+  tg.assoc[0].feature = 0;
+  tg.assoc[0].lost_frames = 2 * params.tra - 1;
   ct_klt_feature f[5];
   for (int i = 1; i < 4; i++)
     f[i - 1] = feat (10 + i, tg.est[i].x + 2, tg.est[i].y, 2, 0,
@@ -203,9 +198,9 @@ START_TEST (test_feature_in_box_after_long_loss)
   f[4] = feat (31, 95, 95, 0, 0, CT_FEATURE_NEW);     /* far from all */
   ct_observation obs = observe (f, 5);
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_FEATURE);
-  ck_assert_uint_eq (tg.cs[0].feature, 31);
-  ck_assert_float_eq (tg.prop[0].mx, 95.0f);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_REASSOCIATED);
+  ck_assert_uint_eq (tg.assoc[0].feature, 31);
+  ck_assert_float_eq (tg.proposal[0].mx, 95.0f);
 }
 END_TEST
 
@@ -220,9 +215,8 @@ START_TEST (test_distractor_motion_is_a_failure)
   f[2].dx = 0.0f;
   ct_observation obs = observe (f, 4);
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[2].kase, CT_CASE_AR2);
-  ck_assert_int_eq (tg.cs[2].mode, CT_MODE_AR2);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_KLT);
+  ck_assert_int_eq (tg.proposal[2].mode, CT_MODE_AR2);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_KLT);
 }
 END_TEST
 
@@ -239,8 +233,8 @@ START_TEST (test_tolerance_grows_with_speed)
   f[2].dx = -14.0f;
   ct_observation obs = observe (f, 4);
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[1].kase, CT_CASE_KLT);
-  ck_assert_int_eq (tg.prop[2].kase, CT_CASE_AR2);
+  ck_assert_int_eq (tg.proposal[1].mode, CT_MODE_KLT);
+  ck_assert_int_eq (tg.proposal[2].mode, CT_MODE_AR2);
 }
 END_TEST
 
@@ -249,8 +243,8 @@ START_TEST (test_corner_without_history_takes_target_motion)
   /* Corner 0 was never followed (no motion of its own) and its feature is
    * lost: it coasts with the target's median motion, not with zero. */
   for (int i = 0; i < N_CORNERS; i++)
-    tg.cs[i].has_motion = i != 0;
-  tg.cs[0].vx = 0.0f;
+    tg.assoc[i].has_motion = i != 0;
+  tg.assoc[0].vx = 0.0f;
   ct_klt_feature f[4];
   f[0] = feat (10, tg.est[0].x, tg.est[0].y, 0, 0, CT_FEATURE_LOST);
   for (int i = 1; i < 4; i++)
@@ -258,9 +252,9 @@ START_TEST (test_corner_without_history_takes_target_motion)
         CT_FEATURE_TRACKED);
   ct_observation obs = observe (f, 4);
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
-  ck_assert_float_eq (tg.prop[0].mx, 3.0f);
-  ck_assert_float_eq (tg.prop[0].my, 1.0f);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
+  ck_assert_float_eq (tg.proposal[0].mx, 3.0f);
+  ck_assert_float_eq (tg.proposal[0].my, 1.0f);
 }
 END_TEST
 
@@ -283,17 +277,17 @@ START_TEST (test_figure_over_ground)
   ct_observation obs = observe (f, 8);
   params.figure_ground = 1;
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.prop[0].kase, CT_CASE_AR2);
-  ck_assert_int_eq (tg.prop[1].kase, CT_CASE_AR2);
-  ck_assert_int_eq (tg.prop[2].kase, CT_CASE_KLT);
-  ck_assert_int_eq (tg.prop[3].kase, CT_CASE_KLT);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
+  ck_assert_int_eq (tg.proposal[1].mode, CT_MODE_AR2);
+  ck_assert_int_eq (tg.proposal[2].mode, CT_MODE_KLT);
+  ck_assert_int_eq (tg.proposal[3].mode, CT_MODE_KLT);
 
   for (int i = 0; i < 4; i++)
-    tg.cs[i].feature = 10 + i;
+    tg.assoc[i].feature = 10 + i;
   params.figure_ground = 0;
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_ne (tg.prop[2].kase, CT_CASE_KLT);
-  ck_assert_int_ne (tg.prop[3].kase, CT_CASE_KLT);
+  ck_assert_int_ne (tg.proposal[2].mode, CT_MODE_KLT);
+  ck_assert_int_ne (tg.proposal[3].mode, CT_MODE_KLT);
 }
 END_TEST
 

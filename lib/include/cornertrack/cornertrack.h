@@ -7,6 +7,6 @@
 #include "ct-params.h"
 #include "ct-rng.h"
 #include "ct-tracker.h"
-#include "klt/ct-klt.h"
+#include "ct-klt.h"
 
 #endif

@@ -8,7 +8,7 @@
 #define CT_PARAMS_H
 
 #include "ct-error.h"
-#include "klt/ct-klt.h"
+#include "ct-klt.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,0 +1,294 @@
+/* Association: which branch of eq. 5 each corner takes this frame. The
+ * target's motion comes first (its followed corners, figure over ground),
+ * then each corner is followed by KLT, coasts (AR2, or occluded), or is
+ * re-associated to a feature that moves like the target. */
+#include "ct-private.h"
+
+#include <math.h>
+
+bool
+ct_feature_live (const ct_klt_feature *f)
+{
+  return f->status == CT_FEATURE_TRACKED || f->status == CT_FEATURE_NEW;
+}
+
+const ct_klt_feature *
+ct_find_feature (const ct_observation *obs, uint32_t id)
+{
+  int lo = 0, hi = obs->n_feats - 1;
+  while (lo <= hi) {
+    int mid = lo + (hi - lo) / 2;
+    uint32_t v = obs->feats[mid].id;
+    if (v == id)
+      return &obs->feats[mid];
+    if (v < id)
+      lo = mid + 1;
+    else
+      hi = mid - 1;
+  }
+  return NULL;
+}
+
+bool
+ct_in_occlusion (const ct_step_ctx *ctx, float x, float y)
+{
+  for (int i = 0; i < ctx->n_occluders; i++)
+    if (ct_box_contains (&ctx->occluders[i], x, y))
+      return true;
+  return false;
+}
+
+/* A feature is free for a corner when no other corner, of this target or of
+ * another, follows it already. */
+bool
+ct_feature_taken (const ct_target *tg, int n, const ct_step_ctx *ctx,
+    uint32_t id)
+{
+  for (int i = 0; i < n; i++)
+    if (tg->assoc[i].feature == id)
+      return true;
+  for (int i = 0; i < ctx->n_taken; i++)
+    if (ctx->taken[i] == id)
+      return true;
+  return false;
+}
+
+/* The target's motion this frame and how it was measured. */
+typedef struct {
+  double vx, vy;
+  int followed;   /* corners whose feature KLT tracked, outside occlusions */
+  double tol2;    /* squared motion difference that still counts as alike */
+} motion;
+
+/* The background's motion around a target: the median motion of the tracked
+ * features in the ring between its box and the box grown by region_margin,
+ * outside every other target. False with fewer than three such features. */
+static bool
+background_motion (const ct_target *tg, const ct_observation *obs,
+    const ct_step_ctx *ctx, float *bx, float *by)
+{
+  enum { MAX_RING = 64 };
+  float rx[MAX_RING], ry[MAX_RING];
+  ct_box outer = ct_box_grow (tg->box, (float) ctx->p->region_margin);
+  int n = 0;
+  for (int j = 0; j < obs->n_feats && n < MAX_RING; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (f->status != CT_FEATURE_TRACKED || !ct_box_contains (&outer, f->x, f->y)
+        || ct_box_contains (&tg->box, f->x, f->y)
+        || ct_in_occlusion (ctx, f->x, f->y))
+      continue;
+    rx[n] = f->dx;
+    ry[n++] = f->dy;
+  }
+  if (n < 3)
+    return false;
+  *bx = ct_median (rx, n);
+  *by = ct_median (ry, n);
+  return true;
+}
+
+/* The median KLT motion of the followed corners; with figure over ground,
+ * of those among them that move unlike the background, when they are two
+ * or more and a quarter of the followed at least; the box's last motion
+ * when none is followed. */
+static motion
+target_motion (const ct_target *tg, const ct_observation *obs,
+    const ct_step_ctx *ctx)
+{
+  const ct_params *p = ctx->p;
+  float mdx[32], mdy[32];
+  motion m = { 0.0, 0.0, 0, 0.0 };
+  for (int i = 0; i < p->n_corners; i++) {
+    const ct_corner_assoc *a = &tg->assoc[i];
+    const ct_klt_feature *f = a->feature ? ct_find_feature (obs, a->feature)
+        : NULL;
+    if (f && f->status == CT_FEATURE_TRACKED
+        && !ct_in_occlusion (ctx, tg->est[i].x, tg->est[i].y)) {
+      mdx[m.followed] = f->dx;
+      mdy[m.followed] = f->dy;
+      m.followed++;
+    }
+  }
+  /* Split on the pairs before any median reorders them. */
+  float fdx[32], fdy[32], bx, by;
+  int moving = 0;
+  if (p->figure_ground && m.followed >= 2
+      && background_motion (tg, obs, ctx, &bx, &by)) {
+    double still2 = p->reassoc_motion * p->reassoc_motion;
+    for (int k = 0; k < m.followed; k++) {
+      double ex = mdx[k] - bx, ey = mdy[k] - by;
+      if (ex * ex + ey * ey > still2) {
+        fdx[moving] = mdx[k];
+        fdy[moving++] = mdy[k];
+      }
+    }
+  }
+  if (moving >= 2 && 4 * moving >= m.followed) {
+    m.vx = ct_median (fdx, moving);
+    m.vy = ct_median (fdy, moving);
+  } else if (m.followed > 0) {
+    m.vx = ct_median (mdx, m.followed);
+    m.vy = ct_median (mdy, m.followed);
+  } else {
+    m.vx = tg->box_vx;
+    m.vy = tg->box_vy;
+  }
+  double tol = fmax (p->reassoc_motion, p->motion_ratio * hypot (m.vx, m.vy));
+  m.tol2 = tol * tol;
+  return m;
+}
+
+static bool
+moves_like (const ct_klt_feature *f, const motion *m)
+{
+  double ex = f->dx - m->vx, ey = f->dy - m->vy;
+  return ex * ex + ey * ey <= m->tol2;
+}
+
+/* Re-association (eq. 5, third branch): a tracked feature near where the
+ * corner should be and moving like the target. */
+static const ct_klt_feature *
+find_similar (const ct_target *tg, int n, const ct_observation *obs,
+    const ct_step_ctx *ctx, ct_pt predicted, const motion *m)
+{
+  double r = ctx->p->reassoc_radius * ctx->p->sigma, best = r * r;
+  const ct_klt_feature *pick = NULL;
+  for (int j = 0; j < obs->n_feats; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (f->status != CT_FEATURE_TRACKED)
+      continue;
+    double dx = f->x - predicted.x, dy = f->y - predicted.y;
+    double d2 = dx * dx + dy * dy;
+    if (d2 > best || !moves_like (f, m))
+      continue;
+    if (ct_in_occlusion (ctx, f->x, f->y)
+        || ct_feature_taken (tg, n, ctx, f->id))
+      continue;
+    best = d2;
+    pick = f;
+  }
+  return pick;
+}
+
+/* After a longer loss: any live feature inside the box, the one farthest from
+ * the other corners, so that the state keeps covering the object. */
+static const ct_klt_feature *
+find_in_box (const ct_target *tg, int n, int self, const ct_observation *obs,
+    const ct_step_ctx *ctx, const motion *m)
+{
+  double best = -1.0;
+  const ct_klt_feature *pick = NULL;
+  for (int j = 0; j < obs->n_feats; j++) {
+    const ct_klt_feature *f = &obs->feats[j];
+    if (!ct_feature_live (f) || !ct_box_contains (&tg->box, f->x, f->y))
+      continue;
+    /* A tracked feature that moves unlike the target belongs to something
+     * else in the box; a new one has no motion yet and may serve. */
+    if (f->status == CT_FEATURE_TRACKED && !moves_like (f, m))
+      continue;
+    if (ct_in_occlusion (ctx, f->x, f->y)
+        || ct_feature_taken (tg, n, ctx, f->id))
+      continue;
+    double nearest = INFINITY;
+    for (int i = 0; i < n; i++) {
+      if (i == self)
+        continue;
+      double dx = f->x - tg->est[i].x, dy = f->y - tg->est[i].y;
+      nearest = fmin (nearest, dx * dx + dy * dy);
+    }
+    if (nearest > best) {
+      best = nearest;
+      pick = f;
+    }
+  }
+  return pick;
+}
+
+static void
+set_proposal (ct_corner_proposal *pr, ct_corner_mode mode, float mx,
+    float my, float var)
+{
+  pr->mode = mode;
+  pr->mx = mx;
+  pr->my = my;
+  pr->var = var;
+}
+
+/* Corner i has no feature to follow this frame: it coasts on its last
+ * motion (AR2) or, lost for Tra frames or more, takes a new feature. */
+static void
+coast_or_reassociate (ct_target *tg, int i, const ct_observation *obs,
+    const ct_step_ctx *ctx, const motion *m, bool off_frame)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners;
+  float var = (float) (p->sigma * p->sigma);
+  ct_corner_assoc *a = &tg->assoc[i];
+  a->feature = 0;
+  a->lost_frames++;
+  /* A corner lost before it was ever followed has no last motion of its
+   * own (the paper's v is undefined): it takes the target's. */
+  if (!a->has_motion) {
+    a->vx = (float) m->vx;
+    a->vy = (float) m->vy;
+  }
+  const ct_klt_feature *s = NULL;
+  if (a->lost_frames >= p->tra && !off_frame) {
+    ct_pt predicted = { tg->est[i].x + (float) m->vx,
+      tg->est[i].y + (float) m->vy };
+    s = find_similar (tg, n, obs, ctx, predicted, m);
+    if (s == NULL && a->lost_frames >= 2 * p->tra)
+      s = find_in_box (tg, n, i, obs, ctx, m);
+  }
+  if (s != NULL) {
+    a->feature = s->id;
+    a->lost_frames = 0;
+    a->vx = s->dx;
+    a->vy = s->dy;
+    a->has_motion = s->status == CT_FEATURE_TRACKED;
+    set_proposal (&tg->proposal[i], CT_MODE_REASSOCIATED, s->x, s->y, var);
+  } else {
+    set_proposal (&tg->proposal[i], CT_MODE_AR2, a->vx, a->vy, 2 * var);
+  }
+}
+
+void
+ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx)
+{
+  const ct_params *p = ctx->p;
+  float var = (float) (p->sigma * p->sigma);
+  motion m = target_motion (tg, obs, ctx);
+  /* A target whose box centre has left the image re-associates nothing: the
+   * features left in its box belong to the background it left. */
+  bool off_frame = !ct_box_centre_inside (tg->box, obs->width, obs->height);
+
+  for (int i = 0; i < p->n_corners; i++) {
+    ct_corner_assoc *a = &tg->assoc[i];
+    const ct_klt_feature *f = a->feature ? ct_find_feature (obs, a->feature)
+        : NULL;
+    if (ct_in_occlusion (ctx, tg->est[i].x, tg->est[i].y)) {
+      /* Eq. 5, second branch, x_{k-1}(i) in O: the feature there may belong
+       * to the occluder, so the association is dropped and the corner keeps
+       * its last motion. */
+      a->feature = 0;
+      a->lost_frames++;
+      set_proposal (&tg->proposal[i], CT_MODE_OCCLUDED, a->vx, a->vy,
+          2 * var);
+      continue;
+    }
+    /* A feature that moves unlike the rest of the target (three or more
+     * followed) is a distractor, such as background seen at the rim: a
+     * KLT failure for eq. 5. */
+    bool agrees = f && (m.followed < 3 || moves_like (f, &m));
+    if (f && f->status == CT_FEATURE_TRACKED && agrees) {
+      a->vx = f->dx;
+      a->vy = f->dy;
+      a->has_motion = true;
+      a->lost_frames = 0;
+      set_proposal (&tg->proposal[i], CT_MODE_KLT, f->dx, f->dy, var);
+      continue;
+    }
+    coast_or_reassociate (tg, i, obs, ctx, &m, off_frame);
+  }
+}

@@ -1,0 +1,119 @@
+/* Box geometry: the public rules of ct-box.h, and the core's own helpers on
+ * boxes and point sets (containment, growth, bounds, the median). A leaf:
+ * it depends on nothing else of the core. */
+#include "ct-private.h"
+
+#include <math.h>
+
+#include "ct-sort.h"
+
+bool
+ct_box_valid (const ct_box *b)
+{
+  return b != NULL && fabsf (b->x) <= CT_BOX_LIMIT
+      && fabsf (b->y) <= CT_BOX_LIMIT && b->w > 0 && b->h > 0
+      && b->w <= CT_BOX_LIMIT && b->h <= CT_BOX_LIMIT;
+}
+
+float
+ct_box_iou (ct_box a, ct_box b)
+{
+  float x0 = fmaxf (a.x, b.x), y0 = fmaxf (a.y, b.y);
+  float x1 = fminf (a.x + a.w, b.x + b.w), y1 = fminf (a.y + a.h, b.y + b.h);
+  float inter = fmaxf (x1 - x0, 0.0f) * fmaxf (y1 - y0, 0.0f);
+  float uni = a.w * a.h + b.w * b.h - inter;
+  return uni > 0.0f ? inter / uni : 0.0f;
+}
+
+bool
+ct_box_in_frame (const ct_box *b, int width, int height)
+{
+  return b->x < width && b->y < height && b->x + b->w > 0
+      && b->y + b->h > 0;
+}
+
+ct_box
+ct_box_clip (ct_box b, int width, int height)
+{
+  float x0 = fmaxf (b.x, 0.0f), y0 = fmaxf (b.y, 0.0f);
+  float x1 = fminf (b.x + b.w, (float) width);
+  float y1 = fminf (b.y + b.h, (float) height);
+  ct_box c = { x0, y0, fmaxf (x1 - x0, 0.0f), fmaxf (y1 - y0, 0.0f) };
+  return c;
+}
+
+bool
+ct_box_to_rect (const ct_box *b, int width, int height, ct_rect *out)
+{
+  /* Clipped in double before the cast: a box of any float size gives a
+   * rect inside the frame. */
+  double x0 = fmax (floor (b->x + 0.5), 0.0);
+  double y0 = fmax (floor (b->y + 0.5), 0.0);
+  double x1 = fmin (floor (b->x + b->w + 0.5), width);
+  double y1 = fmin (floor (b->y + b->h + 0.5), height);
+  if (!(x1 > x0 && y1 > y0))
+    return false;
+  out->x = (int) x0;
+  out->y = (int) y0;
+  out->w = (int) (x1 - x0);
+  out->h = (int) (y1 - y0);
+  return true;
+}
+
+bool
+ct_box_contains (const ct_box *b, float x, float y)
+{
+  return x >= b->x && y >= b->y && x <= b->x + b->w && y <= b->y + b->h;
+}
+
+ct_box
+ct_box_grow (ct_box b, float margin)
+{
+  ct_box g = { b.x - margin, b.y - margin, b.w + 2 * margin,
+    b.h + 2 * margin };
+  return g;
+}
+
+ct_box
+ct_box_bounds (const ct_pt *pts, size_t n, float margin)
+{
+  float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (size_t i = 0; i < n; i++) {
+    x0 = fminf (x0, pts[i].x);
+    y0 = fminf (y0, pts[i].y);
+    x1 = fmaxf (x1, pts[i].x);
+    y1 = fmaxf (y1, pts[i].y);
+  }
+  ct_box b = { x0 - margin, y0 - margin, x1 - x0 + 2 * margin,
+    y1 - y0 + 2 * margin };
+  return b;
+}
+
+float
+ct_box_visible_fraction (ct_box b, int width, int height)
+{
+  if (b.w <= 0 || b.h <= 0)
+    return 0.0f;
+  ct_box c = ct_box_clip (b, width, height);
+  return (c.w * c.h) / (b.w * b.h);
+}
+
+bool
+ct_box_centre_inside (ct_box b, int width, int height)
+{
+  float cx = b.x + b.w / 2, cy = b.y + b.h / 2;
+  return !(cx < 0 || cy < 0 || cx >= width || cy >= height);
+}
+
+static bool
+float_less (const void *a, const void *b)
+{
+  return *(const float *) a < *(const float *) b;
+}
+
+float
+ct_median (float *v, int n)
+{
+  ct_sort (v, (size_t) n, sizeof *v, float_less);
+  return n % 2 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
+}

@@ -1,0 +1,57 @@
+/* The box-level colour search (ct_params.colour_search): mean shift
+ * (ct-meanshift.c) from where the corners put the box; on a better colour
+ * match the box, the corners and their particles move by the same shift.
+ * Not in the paper; docs/parameters.md measures it. */
+#include "ct-private.h"
+
+#include <math.h>
+
+/* The gain in Bhattacharyya coefficient a shift must make for the box to
+ * move: less is the noise of a histogram over a moving box, and would take
+ * a box its corners hold well off them. */
+#define GAIN_MARGIN 0.01
+
+static void
+shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
+{
+  int n = p->n_corners;
+  for (int i = 0; i < n; i++) {
+    tg->est[i].x += dx;
+    tg->est[i].y += dy;
+  }
+  for (size_t k = 0; k < (size_t) p->n_particles * n; k++) {
+    tg->particles[k].x += dx;
+    tg->particles[k].y += dy;
+  }
+}
+
+void
+ct_target_search_box (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, int followed)
+{
+  const ct_params *p = ctx->p;
+  ct_box b = tg->box;
+  tg->box_rho = -1.0;
+  if (p->colour_search == CT_COLOUR_SEARCH_OFF
+      || (p->colour_search == CT_COLOUR_SEARCH_LOST && followed >= 2))
+    return;
+  /* Mean shift cannot see the part of a box outside the image and pulls it
+   * back in: a target leaving the frame would stay at its edge. */
+  if (b.x < 0 || b.y < 0 || b.x + b.w > obs->width
+      || b.y + b.h > obs->height)
+    return;
+  float reach = fmaxf (b.w, b.h);
+  ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (b, reach));
+  double rho0, rho;
+  ct_box s = ct_mean_shift (obs->map, b, tg->model, CT_MEAN_SHIFT_STEPS,
+      reach, ctx->box_scratch, &rho0, &rho);
+  tg->box_rho = rho0;
+  if (!(rho > rho0 + GAIN_MARGIN))
+    return;
+  /* The shift stays out of the box's velocity, which remains the corners'
+   * measured motion: fed back, each correction was taken for motion and the
+   * box overshot. */
+  tg->box_rho = rho;
+  tg->box = s;
+  shift_target (tg, p, s.x - b.x, s.y - b.y);
+}
