@@ -10,8 +10,9 @@
 bool
 ct_box_valid (const ct_box *b)
 {
+  /* Written so that NaN fails every test. */
   return b != NULL && fabsf (b->x) <= CT_BOX_LIMIT
-      && fabsf (b->y) <= CT_BOX_LIMIT && b->w > 0 && b->h > 0
+      && fabsf (b->y) <= CT_BOX_LIMIT && b->w >= 1.0f && b->h >= 1.0f
       && b->w <= CT_BOX_LIMIT && b->h <= CT_BOX_LIMIT;
 }
 

@@ -27,6 +27,14 @@ ct_yuv_to_rgb (int y, int u, int v, int rgb[3])
   rgb[2] = clamp255 ((c + 132201 * d + 32768) >> 16);
 }
 
+void
+ct_rgb_to_yuv (int r, int g, int b, uint8_t yuv[3])
+{
+  yuv[0] = (uint8_t) ((66 * r + 129 * g + 25 * b + 128) / 256 + 16);
+  yuv[1] = (uint8_t) ((-38 * r - 74 * g + 112 * b + 128) / 256 + 128);
+  yuv[2] = (uint8_t) ((112 * r - 94 * g - 18 * b + 128) / 256 + 128);
+}
+
 /* Byte offsets of R, G, B within a packed pixel, and its size. */
 static bool
 packed_layout (ct_format f, int *r, int *g, int *b, int *bpp)
@@ -43,7 +51,8 @@ packed_layout (ct_format f, int *r, int *g, int *b, int *bpp)
     case CT_FORMAT_XBGR:
     case CT_FORMAT_ABGR: *r = 3; *g = 2; *b = 1; *bpp = 4; return true;
     case CT_FORMAT_I420:
-    case CT_FORMAT_NV12: break;
+    case CT_FORMAT_NV12:
+    case CT_FORMAT_GRAY8: break;
   }
   return false;
 }
@@ -65,6 +74,13 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
     return CT_OK;
   }
   int cw = (f->width + 1) / 2;
+  if (f->format == CT_FORMAT_GRAY8) {
+    if (f->planes[0] == NULL || f->strides[0] < f->width)
+      return ct_error_set (err, CT_ERR_INVALID,
+          "frame: GRAY8 plane missing or stride %d < %d", f->strides[0],
+          f->width);
+    return CT_OK;
+  }
   if (f->format == CT_FORMAT_I420) {
     if (!f->planes[0] || !f->planes[1] || !f->planes[2]
         || f->strides[0] < f->width || f->strides[1] < cw
@@ -96,6 +112,11 @@ fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
     return;
   }
   const uint8_t *luma = f->planes[0] + (size_t) y * f->strides[0];
+  if (f->format == CT_FORMAT_GRAY8) {
+    for (int x = x0; x < x1; x++)
+      out[x] = ct_rgb_bin (luma[x], luma[x], luma[x]);
+    return;
+  }
   bool planar = f->format == CT_FORMAT_I420;
   const uint8_t *cu = f->planes[1] + (size_t) (y / 2) * f->strides[1];
   const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2]
@@ -198,6 +219,17 @@ ct_binmap_fill_box (ct_binmap *map, const ct_frame *f, ct_box b)
       clamped_edge (b.y + b.h, map->height, true, 2));
 }
 
+bool
+ct_frame_gray_view (const ct_frame *f, ct_gray_view *out)
+{
+  if (f->format != CT_FORMAT_I420 && f->format != CT_FORMAT_NV12
+      && f->format != CT_FORMAT_GRAY8)
+    return false;
+  ct_gray_view g = { f->planes[0], f->width, f->height, f->strides[0] };
+  *out = g;
+  return true;
+}
+
 ct_status
 ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
     ct_error *err)
@@ -218,9 +250,11 @@ ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
         out[x] = in[x];
       continue;
     }
-    for (int x = 0; x < f->width; x++, in += bpp)
-      out[x] = (uint8_t) ((66 * in[r] + 129 * in[g] + 25 * in[b] + 128) / 256
-          + 16);
+    for (int x = 0; x < f->width; x++, in += bpp) {
+      uint8_t yuv[3];
+      ct_rgb_to_yuv (in[r], in[g], in[b], yuv);
+      out[x] = yuv[0];
+    }
   }
   return CT_OK;
 }

@@ -1,6 +1,10 @@
+/* The tracker's parameters: the defaults (documented beside each field in
+ * ct-params.h) and the one table of their ranges, which validation and the
+ * element's property specs both read. */
 #include "ct-params.h"
 
 #include <stddef.h>
+#include <string.h>
 
 #include "ct-error-private.h"
 
@@ -34,48 +38,90 @@ ct_params_init (ct_params *p)
   ct_klt_params_init (&p->klt);
 }
 
-static int
-in_range (double v, double lo, double hi)
+/* Enums are read and written as int. */
+_Static_assert (sizeof (ct_estimate) == sizeof (int), "enum as int");
+_Static_assert (sizeof (ct_colour_search) == sizeof (int), "enum as int");
+
+#define INT_FIELD(f, lo, hi) \
+  { #f, offsetof (ct_params, f), CT_PARAM_INT, lo, hi }
+#define DOUBLE_FIELD(f, lo, hi) \
+  { #f, offsetof (ct_params, f), CT_PARAM_DOUBLE, lo, hi }
+
+static const ct_param_range ranges[] = {
+  INT_FIELD (n_corners, 1, 32),
+  INT_FIELD (n_particles, 1, 4096),
+  DOUBLE_FIELD (alpha, 0.0, 1.0),
+  DOUBLE_FIELD (sigma, 1e-3, 50.0),
+  INT_FIELD (tra, 1, 1000),
+  DOUBLE_FIELD (patch_radius, 1.0, 64.0),
+  DOUBLE_FIELD (shape_scale, 1e-3, 50.0),
+  DOUBLE_FIELD (reassoc_radius, 1e-3, 100.0),
+  DOUBLE_FIELD (reassoc_motion, 1e-3, 100.0),
+  DOUBLE_FIELD (motion_ratio, 0.0, 1.0),
+  INT_FIELD (figure_ground, 0, 1),
+  DOUBLE_FIELD (resample_threshold, 0.0, 1000.0),
+  DOUBLE_FIELD (window_margin, 0.0, 100.0),
+  INT_FIELD (proposal_correction, 0, 1),
+  INT_FIELD (estimate, CT_ESTIMATE_MMSE, CT_ESTIMATE_MAP),
+  INT_FIELD (colour_search, CT_COLOUR_SEARCH_OFF, CT_COLOUR_SEARCH_ALWAYS),
+  DOUBLE_FIELD (colour_hold, 0.0, 1.0),
+  DOUBLE_FIELD (scale_gain, 0.0, 1.0),
+  DOUBLE_FIELD (duplicate_iou, 1e-6, 1.0),
+  INT_FIELD (max_targets, 1, 1024),
+  DOUBLE_FIELD (lost_fraction, 0.0, 1.0),
+  INT_FIELD (lost_timeout, 0, 100000),
+  DOUBLE_FIELD (confident_threshold, 0.0, 1.0),
+  DOUBLE_FIELD (region_margin, 0.0, 1000.0),
+  INT_FIELD (klt.max_features, CT_KLT_MAX_FEATURES_MIN,
+      CT_KLT_MAX_FEATURES_MAX),
+};
+
+const ct_param_range *
+ct_params_ranges (int *n)
 {
-  return v >= lo && v <= hi;
+  *n = (int) (sizeof ranges / sizeof ranges[0]);
+  return ranges;
 }
 
-#define CHECK_RANGE(field, lo, hi)                                          \
-  do {                                                                      \
-    if (!in_range ((double) p->field, lo, hi))                              \
-      return ct_error_set (err, CT_ERR_INVALID,                             \
-          "params: " #field " = %g is not in [%g, %g]", (double) p->field,  \
-          (double) (lo), (double) (hi));                                    \
-  } while (0)
+const ct_param_range *
+ct_params_find_range (const char *name)
+{
+  for (size_t i = 0; name != NULL && i < sizeof ranges / sizeof ranges[0];
+      i++)
+    if (strcmp (ranges[i].name, name) == 0)
+      return &ranges[i];
+  return NULL;
+}
+
+double
+ct_params_get (const ct_params *p, const ct_param_range *r)
+{
+  const char *field = (const char *) p + r->offset;
+  return r->type == CT_PARAM_INT ? *(const int *) field
+      : *(const double *) field;
+}
+
+void
+ct_params_set (ct_params *p, const ct_param_range *r, double value)
+{
+  char *field = (char *) p + r->offset;
+  if (r->type == CT_PARAM_INT)
+    *(int *) field = (int) value;
+  else
+    *(double *) field = value;
+}
 
 ct_status
 ct_params_validate (const ct_params *p, ct_error *err)
 {
   if (p == NULL)
     return ct_error_set (err, CT_ERR_INVALID, "params: NULL");
-  CHECK_RANGE (n_corners, 1, 32);
-  CHECK_RANGE (n_particles, 1, 4096);
-  CHECK_RANGE (alpha, 0.0, 1.0);
-  CHECK_RANGE (sigma, 1e-3, 50.0);
-  CHECK_RANGE (tra, 1, 1000);
-  CHECK_RANGE (patch_radius, 1.0, 64.0);
-  CHECK_RANGE (shape_scale, 1e-3, 50.0);
-  CHECK_RANGE (reassoc_radius, 1e-3, 100.0);
-  CHECK_RANGE (reassoc_motion, 1e-3, 100.0);
-  CHECK_RANGE (motion_ratio, 0.0, 1.0);
-  CHECK_RANGE (figure_ground, 0, 1);
-  CHECK_RANGE (resample_threshold, 0.0, 1000.0);
-  CHECK_RANGE (window_margin, 0.0, 100.0);
-  CHECK_RANGE (proposal_correction, 0, 1);
-  CHECK_RANGE (estimate, CT_ESTIMATE_MMSE, CT_ESTIMATE_MAP);
-  CHECK_RANGE (colour_search, CT_COLOUR_SEARCH_OFF, CT_COLOUR_SEARCH_ALWAYS);
-  CHECK_RANGE (colour_hold, 0.0, 1.0);
-  CHECK_RANGE (scale_gain, 0.0, 1.0);
-  CHECK_RANGE (duplicate_iou, 1e-6, 1.0);
-  CHECK_RANGE (max_targets, 1, 1024);
-  CHECK_RANGE (lost_fraction, 0.0, 1.0);
-  CHECK_RANGE (lost_timeout, 0, 100000);
-  CHECK_RANGE (confident_threshold, 0.0, 1.0);
-  CHECK_RANGE (region_margin, 0.0, 1000.0);
+  for (size_t i = 0; i < sizeof ranges / sizeof ranges[0]; i++) {
+    double v = ct_params_get (p, &ranges[i]);
+    if (!(v >= ranges[i].min && v <= ranges[i].max))
+      return ct_error_set (err, CT_ERR_INVALID,
+          "params: %s = %g is not in [%g, %g]", ranges[i].name, v,
+          ranges[i].min, ranges[i].max);
+  }
   return ct_klt_params_validate (&p->klt, err);
 }

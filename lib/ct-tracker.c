@@ -125,11 +125,10 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
 {
   if (t == NULL || box == NULL)
     return ct_error_set (err, CT_ERR_INVALID, "add: NULL tracker or box");
-  if (!(isfinite (box->x) && isfinite (box->y) && box->w > 0 && box->h > 0
-          && isfinite (box->w) && isfinite (box->h)))
+  if (!ct_box_valid (box))
     return ct_error_set (err, CT_ERR_INVALID,
-        "add: box %gx%g at (%g, %g) has no area", box->w, box->h, box->x,
-        box->y);
+        "add: box %gx%g at (%g, %g) is not at least 1x1 px within +-%g px",
+        box->w, box->h, box->x, box->y, (double) CT_BOX_LIMIT);
   if (requested_id != 0 && find_target (t, requested_id) != NULL)
     return ct_error_set (err, CT_ERR_INVALID, "add: id %u is in use",
         requested_id);
@@ -214,11 +213,11 @@ publish (ct_tracker *t)
 }
 
 ct_status
-ct_tracker_remove_target (ct_tracker *t, uint32_t id)
+ct_tracker_remove_target (ct_tracker *t, uint32_t id, ct_error *err)
 {
   ct_target *tg = t ? find_target (t, id) : NULL;
   if (tg == NULL)
-    return CT_ERR_NOT_FOUND;
+    return ct_error_set (err, CT_ERR_NOT_FOUND, "remove: no target %u", id);
   tg->phase = CT_TARGET_FREE;
   publish (t);
   return CT_OK;

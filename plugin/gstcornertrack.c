@@ -92,6 +92,7 @@
 
 #include "cornertrack.h"
 #include "gstcornertrackboxes.h"
+#include "gstcornertrackformats.h"
 #include "gstcornertrackmeta.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_corner_track_debug);
@@ -160,8 +161,12 @@ struct _GstCornerTrack
   ct_rng rng;
   ct_tracker *tracker;
   GArray *initial;          /* boxes of `targets`, added at the first caps */
-  GArray *pending;          /* boxes added since the last frame: they start
-                             * at the next one and cover upstream meta */
+  GArray *pending;          /* pending_box: added since the last frame; they
+                             * start at the next one and cover upstream
+                             * meta, and those added before the first caps
+                             * are checked against the frame then */
+  guint refused;            /* boxes refused since the last report */
+  gchar *first_refusal;     /* why the first of them was */
   gboolean restart;
   gint width, height;
   ct_format format;
@@ -169,68 +174,83 @@ struct _GstCornerTrack
   guint64 frames, busy_ns, klt_ns, filter_ns;
 };
 
-#define VIDEO_FORMATS \
-    "{ RGB, BGR, RGBx, BGRx, xRGB, xBGR, RGBA, BGRA, ARGB, ABGR, I420, NV12 }"
+typedef struct
+{
+  guint id;
+  ct_box box;
+} pending_box;
 
 static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS,
-    GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
 static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS,
-    GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
 
 #define gst_corner_track_parent_class parent_class
 G_DEFINE_TYPE (GstCornerTrack, gst_corner_track, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (cornertrack, "cornertrack", GST_RANK_NONE,
     GST_TYPE_CORNER_TRACK);
 
-static gboolean
-to_ct_format (GstVideoFormat f, ct_format * out)
+/* Notes a refused box under self->lock; the bus hears of it later, from
+ * report_refusals(), outside every lock: a bus handler may call back into
+ * the element. */
+static void
+refuse_locked (GstCornerTrack * self, const ct_box * b, const gchar * from,
+    const gchar * why)
 {
-  switch (f) {
-    case GST_VIDEO_FORMAT_RGB: *out = CT_FORMAT_RGB; return TRUE;
-    case GST_VIDEO_FORMAT_BGR: *out = CT_FORMAT_BGR; return TRUE;
-    case GST_VIDEO_FORMAT_RGBx: *out = CT_FORMAT_RGBX; return TRUE;
-    case GST_VIDEO_FORMAT_BGRx: *out = CT_FORMAT_BGRX; return TRUE;
-    case GST_VIDEO_FORMAT_xRGB: *out = CT_FORMAT_XRGB; return TRUE;
-    case GST_VIDEO_FORMAT_xBGR: *out = CT_FORMAT_XBGR; return TRUE;
-    case GST_VIDEO_FORMAT_RGBA: *out = CT_FORMAT_RGBA; return TRUE;
-    case GST_VIDEO_FORMAT_BGRA: *out = CT_FORMAT_BGRA; return TRUE;
-    case GST_VIDEO_FORMAT_ARGB: *out = CT_FORMAT_ARGB; return TRUE;
-    case GST_VIDEO_FORMAT_ABGR: *out = CT_FORMAT_ABGR; return TRUE;
-    case GST_VIDEO_FORMAT_I420: *out = CT_FORMAT_I420; return TRUE;
-    case GST_VIDEO_FORMAT_NV12: *out = CT_FORMAT_NV12; return TRUE;
-    default: return FALSE;
-  }
+  GST_DEBUG_OBJECT (self, "box %g,%g,%g,%g from %s refused: %s", b->x, b->y,
+      b->w, b->h, from, why);
+  if (self->refused++ == 0)
+    self->first_refusal = g_strdup_printf ("%g,%g,%g,%g from %s: %s", b->x,
+        b->y, b->w, b->h, from, why);
 }
 
-/* A box that lies wholly outside the frame can never start a track. */
-static gboolean
-box_in_frame (const ct_box * b, gint width, gint height)
+/* One warning for every box refused since the last report. Call without
+ * self->lock. */
+static void
+report_refusals (GstCornerTrack * self)
 {
-  return b->x < width && b->y < height && b->x + b->w > 0 && b->y + b->h > 0;
+  g_mutex_lock (&self->lock);
+  guint n = self->refused;
+  gchar *first = self->first_refusal;
+  self->refused = 0;
+  self->first_refusal = NULL;
+  g_mutex_unlock (&self->lock);
+  if (n == 1)
+    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
+        ("Target box %s; ignored.", first), (NULL));
+  else if (n > 1)
+    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
+        ("%u target boxes ignored; the first, %s.", n, first), (NULL));
+  g_free (first);
 }
 
-/* Adds a box for the tracker under self->lock; 0 and a warning on failure. */
+static void
+frame_size_text (GstCornerTrack * self, gchar * text, gsize size)
+{
+  g_snprintf (text, size, "lies outside the %dx%d frame", self->width,
+      self->height);
+}
+
+/* Adds a box for the tracker under self->lock; 0, and a refusal, when it
+ * cannot start. Before the first caps the frame is not known yet: the box
+ * is checked against it when the caps arrive. */
 static guint
 add_box_locked (GstCornerTrack * self, const ct_box * b, const gchar * from)
 {
-  if (self->width > 0 && !box_in_frame (b, self->width, self->height)) {
-    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
-        ("Target box %g,%g,%g,%g from %s lies outside the %dx%d frame; "
-            "ignored.", b->x, b->y, b->w, b->h, from, self->width,
-            self->height), (NULL));
+  if (self->width > 0 && !ct_box_in_frame (b, self->width, self->height)) {
+    gchar why[64];
+    frame_size_text (self, why, sizeof why);
+    refuse_locked (self, b, from, why);
     return 0;
   }
   ct_error err;
   uint32_t id = 0;
   if (ct_tracker_add_target (self->tracker, b, 0, &id, &err) != CT_OK) {
-    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
-        ("Could not add target %g,%g,%g,%g from %s: %s", b->x, b->y, b->w,
-            b->h, from, err.message), (NULL));
+    refuse_locked (self, b, from, err.message);
     return 0;
   }
-  g_array_append_val (self->pending, *b);
+  pending_box p = { id, *b };
+  g_array_append_val (self->pending, p);
   GST_DEBUG_OBJECT (self, "target %u from %s: %g,%g,%g,%g", id, from, b->x,
       b->y, b->w, b->h);
   return id;
@@ -240,21 +260,21 @@ static guint
 gst_corner_track_add_target (GstCornerTrack * self, gdouble x, gdouble y,
     gdouble w, gdouble h)
 {
-  if (!(w > 0 && h > 0 && isfinite (x) && isfinite (y) && isfinite (w)
-          && isfinite (h))) {
-    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
-        ("add-target: box %g,%g,%g,%g has no area; ignored.", x, y, w, h),
-        (NULL));
-    return 0;
-  }
+  /* Checked in double: a value a float cannot hold must not become inf. */
   ct_box b = { (float) x, (float) y, (float) w, (float) h };
+  gboolean representable = fabs (x) <= CT_BOX_LIMIT && fabs (y) <= CT_BOX_LIMIT
+      && w >= 1.0 && h >= 1.0 && w <= CT_BOX_LIMIT && h <= CT_BOX_LIMIT;
   guint id = 0;
   g_mutex_lock (&self->lock);
   if (self->tracker == NULL)
-    GST_WARNING_OBJECT (self, "add-target before the element started");
+    refuse_locked (self, &b, "add-target", "the element has not started");
+  else if (!representable)
+    refuse_locked (self, &b, "add-target",
+        "not at least 1x1 px within +-2^24 px");
   else
     id = add_box_locked (self, &b, "add-target");
   g_mutex_unlock (&self->lock);
+  report_refusals (self);
   return id;
 }
 
@@ -264,7 +284,7 @@ gst_corner_track_remove_target (GstCornerTrack * self, guint id)
   gboolean found = FALSE;
   g_mutex_lock (&self->lock);
   if (self->tracker != NULL)
-    found = ct_tracker_remove_target (self->tracker, id) == CT_OK;
+    found = ct_tracker_remove_target (self->tracker, id, NULL) == CT_OK;
   g_mutex_unlock (&self->lock);
   return found;
 }
@@ -336,27 +356,41 @@ gst_corner_track_stop (GstBaseTransform * trans)
   return TRUE;
 }
 
+/* Boxes added before the first caps could not be checked against the frame:
+ * those outside it are removed now. */
+static void
+drop_boxes_outside_locked (GstCornerTrack * self)
+{
+  for (guint i = 0; i < self->pending->len;) {
+    const pending_box *p = &g_array_index (self->pending, pending_box, i);
+    if (ct_box_in_frame (&p->box, self->width, self->height)) {
+      i++;
+      continue;
+    }
+    gchar why[64];
+    frame_size_text (self, why, sizeof why);
+    refuse_locked (self, &p->box, "add-target", why);
+    ct_tracker_remove_target (self->tracker, p->id, NULL);
+    g_array_remove_index (self->pending, i);
+  }
+}
+
 static gboolean
 gst_corner_track_set_info (GstVideoFilter * filter, GstCaps * incaps,
     GstVideoInfo * in_info, GstCaps * outcaps, GstVideoInfo * out_info)
 {
   GstCornerTrack *self = GST_CORNER_TRACK (filter);
   ct_format format;
-  if (!to_ct_format (GST_VIDEO_INFO_FORMAT (in_info), &format)) {
+  if (!gst_corner_track_format (GST_VIDEO_INFO_FORMAT (in_info), &format)) {
     GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
         ("Unsupported video format %s",
             gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (in_info))),
         (NULL));
     return FALSE;
   }
+  /* The caps template keeps the size within the library's range. */
   gint width = GST_VIDEO_INFO_WIDTH (in_info);
   gint height = GST_VIDEO_INFO_HEIGHT (in_info);
-  if (width < 8 || height < 8) {
-    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
-        ("Frames of %dx%d are too small to track in (8x8 at least)", width,
-            height), (NULL));
-    return FALSE;
-  }
 
   g_mutex_lock (&self->lock);
   if (self->width > 0 && (self->width != width || self->height != height)) {
@@ -369,9 +403,12 @@ gst_corner_track_set_info (GstVideoFilter * filter, GstCaps * incaps,
     g_free (self->gray);
     self->gray = g_malloc ((gsize) width * height);
   }
+  gboolean first = self->width == 0;
   self->width = width;
   self->height = height;
   self->format = format;
+  if (first)
+    drop_boxes_outside_locked (self);
   if (self->initial != NULL) {
     for (guint i = 0; i < self->initial->len; i++)
       add_box_locked (self, &g_array_index (self->initial, ct_box, i),
@@ -380,6 +417,7 @@ gst_corner_track_set_info (GstVideoFilter * filter, GstCaps * incaps,
     self->initial = NULL;
   }
   g_mutex_unlock (&self->lock);
+  report_refusals (self);
   return TRUE;
 }
 
@@ -402,17 +440,6 @@ gst_corner_track_sink_event (GstBaseTransform * trans, GstEvent * event)
   return GST_BASE_TRANSFORM_CLASS (parent_class)->sink_event (trans, event);
 }
 
-static gfloat
-iou (const ct_box * a, const ct_box * b)
-{
-  gfloat x0 = MAX (a->x, b->x), y0 = MAX (a->y, b->y);
-  gfloat x1 = MIN (a->x + a->w, b->x + b->w);
-  gfloat y1 = MIN (a->y + a->h, b->y + b->h);
-  gfloat inter = MAX (x1 - x0, 0) * MAX (y1 - y0, 0);
-  gfloat uni = a->w * a->h + b->w * b->h - inter;
-  return uni > 0 ? inter / uni : 0;
-}
-
 /* A region is covered when a box already followed holds its centre or
  * overlaps it by a third, or a box waiting to start overlaps it so. */
 static gboolean
@@ -423,11 +450,12 @@ covered (const ct_box * r, const ct_track * tracks, gint n,
   for (gint k = 0; k < n; k++) {
     const ct_box *b = &tracks[k].box;
     if ((cx >= b->x && cx <= b->x + b->w && cy >= b->y && cy <= b->y + b->h)
-        || iou (r, b) >= 1.0f / 3)
+        || ct_box_iou (*r, *b) >= 1.0f / 3)
       return TRUE;
   }
   for (guint k = 0; k < pending->len; k++)
-    if (iou (r, &g_array_index (pending, ct_box, k)) >= 1.0f / 3)
+    if (ct_box_iou (*r, g_array_index (pending, pending_box, k).box)
+        >= 1.0f / 3)
       return TRUE;
   return FALSE;
 }
@@ -450,16 +478,103 @@ start_from_meta_locked (GstCornerTrack * self, GstBuffer * buf, GQuark type)
   }
 }
 
-static ct_frame
-frame_view (const GstVideoFrame * vf, ct_format format)
+/* The settings one buffer is tracked and published with, read once under
+ * the object lock. */
+typedef struct
 {
-  ct_frame f = { format, GST_VIDEO_FRAME_WIDTH (vf),
-    GST_VIDEO_FRAME_HEIGHT (vf), { NULL, NULL, NULL }, { 0, 0, 0 } };
-  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES (vf) && i < 3; i++) {
-    f.planes[i] = GST_VIDEO_FRAME_PLANE_DATA (vf, i);
-    f.strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE (vf, i);
+  gchar *roi_type;
+  gboolean post_messages;
+  GQuark init_type;
+} frame_settings;
+
+static frame_settings
+snapshot_settings (GstCornerTrack * self)
+{
+  frame_settings fs;
+  GST_OBJECT_LOCK (self);
+  fs.roi_type = g_strdup (self->roi_type);
+  fs.post_messages = self->post_messages;
+  fs.init_type = self->init_from_meta && self->init_from_meta[0]
+      ? g_quark_from_string (self->init_from_meta) : 0;
+  GST_OBJECT_UNLOCK (self);
+  return fs;
+}
+
+/* What one tracked buffer leaves for the bus, posted outside every lock. */
+typedef struct
+{
+  GstStructure *message;    /* the per-frame message, or NULL */
+  GArray *dropped;          /* guint ids, or NULL */
+} frame_output;
+
+/* Tracks one mapped frame and attaches the meta, under self->lock. */
+static ct_status
+track_locked (GstCornerTrack * self, GstBuffer * buf, const GstVideoFrame * vf,
+    const frame_settings * fs, frame_output * out, ct_error * err)
+{
+  GstClockTime ts = GST_BUFFER_PTS (buf);
+  if (self->restart || GST_BUFFER_FLAG_IS_SET (buf, GST_BUFFER_FLAG_DISCONT)) {
+    GST_DEBUG_OBJECT (self, "discontinuity: starting afresh at %"
+        GST_TIME_FORMAT, GST_TIME_ARGS (ts));
+    ct_tracker_restart (self->tracker);
+    self->restart = FALSE;
   }
-  return f;
+  if (fs->init_type != 0)
+    start_from_meta_locked (self, buf, fs->init_type);
+
+  ct_frame f = gst_corner_track_frame_view (vf, self->format);
+  ct_gray_view g;
+  if (!ct_frame_gray_view (&f, &g)) {
+    ct_frame_to_gray (&f, self->gray, f.width, NULL);
+    ct_gray_view packed = { self->gray, f.width, f.height, f.width };
+    g = packed;
+  }
+  ct_status st = ct_tracker_process (self->tracker, &f, &g, err);
+  g_array_set_size (self->pending, 0);
+  if (st != CT_OK)
+    return st;
+
+  gint n, n_dropped;
+  const ct_track *tracks = ct_tracker_get_tracks (self->tracker, &n);
+  gst_corner_track_attach_meta (buf, tracks, n, fs->roi_type, f.width,
+      f.height);
+  if (fs->post_messages) {
+    GstSegment *seg = &GST_BASE_TRANSFORM (self)->segment;
+    out->message = gst_corner_track_message_new (tracks, n, ts,
+        gst_segment_to_stream_time (seg, GST_FORMAT_TIME, ts),
+        gst_segment_to_running_time (seg, GST_FORMAT_TIME, ts),
+        GST_BUFFER_DURATION (buf), f.width, f.height);
+  }
+  const uint32_t *ids = ct_tracker_get_dropped (self->tracker, &n_dropped);
+  if (n_dropped > 0) {
+    out->dropped = g_array_new (FALSE, FALSE, sizeof (guint));
+    g_array_append_vals (out->dropped, ids, (guint) n_dropped);
+  }
+  ct_timing tm = ct_tracker_get_timing (self->tracker);
+  self->frames++;
+  self->klt_ns += (guint64) (tm.klt_ms * 1e6);
+  self->filter_ns += (guint64) (tm.filter_ms * 1e6);
+  return CT_OK;
+}
+
+static void
+post_output (GstCornerTrack * self, frame_output * out, gboolean post)
+{
+  if (out->message != NULL)
+    gst_element_post_message (GST_ELEMENT (self),
+        gst_message_new_element (GST_OBJECT (self), out->message));
+  for (guint i = 0; out->dropped != NULL && i < out->dropped->len; i++) {
+    guint id = g_array_index (out->dropped, guint, i);
+    GST_DEBUG_OBJECT (self, "track %u dropped", id);
+    g_signal_emit (self, signals[SIGNAL_TARGET_DROPPED], 0, id);
+    if (post)
+      gst_element_post_message (GST_ELEMENT (self),
+          gst_message_new_element (GST_OBJECT (self),
+              gst_structure_new ("cornertrack-dropped", "id", G_TYPE_UINT, id,
+                  NULL)));
+  }
+  if (out->dropped != NULL)
+    g_array_free (out->dropped, TRUE);
 }
 
 static GstFlowReturn
@@ -483,84 +598,25 @@ gst_corner_track_transform_ip (GstBaseTransform * trans, GstBuffer * buf)
     return GST_FLOW_ERROR;
   }
 
-  GST_OBJECT_LOCK (self);
-  gchar *roi_type = g_strdup (self->roi_type);
-  gboolean post = self->post_messages;
-  GQuark init_type = self->init_from_meta && self->init_from_meta[0]
-      ? g_quark_from_string (self->init_from_meta) : 0;
-  GST_OBJECT_UNLOCK (self);
-
-  GstClockTime ts = GST_BUFFER_PTS (buf);
+  frame_settings fs = snapshot_settings (self);
+  frame_output out = { NULL, NULL };
+  ct_error err;
   gint64 t0 = g_get_monotonic_time ();
   g_mutex_lock (&self->lock);
-  if (self->restart || GST_BUFFER_FLAG_IS_SET (buf, GST_BUFFER_FLAG_DISCONT)) {
-    GST_DEBUG_OBJECT (self, "discontinuity: starting afresh at %"
-        GST_TIME_FORMAT, GST_TIME_ARGS (ts));
-    ct_tracker_restart (self->tracker);
-    self->restart = FALSE;
-  }
-  if (init_type != 0)
-    start_from_meta_locked (self, buf, init_type);
-
-  ct_frame f = frame_view (&vf, self->format);
-  ct_gray_view g = { f.planes[0], f.width, f.height, f.strides[0] };
-  if (self->format != CT_FORMAT_I420 && self->format != CT_FORMAT_NV12) {
-    ct_frame_to_gray (&f, self->gray, f.width, NULL);
-    g.data = self->gray;
-    g.stride = f.width;
-  }
-  ct_error err;
-  ct_status st = ct_tracker_process (self->tracker, &f, &g, &err);
-  g_array_set_size (self->pending, 0);
-  GstStructure *msg = NULL;
-  GArray *dropped = NULL;
-  if (st == CT_OK) {
-    gint n, n_dropped;
-    const ct_track *tracks = ct_tracker_get_tracks (self->tracker, &n);
-    gst_corner_track_attach_meta (buf, tracks, n, roi_type, f.width,
-        f.height);
-    if (post) {
-      GstSegment *seg = &trans->segment;
-      msg = gst_corner_track_message_new (tracks, n, ts,
-          gst_segment_to_stream_time (seg, GST_FORMAT_TIME, ts),
-          gst_segment_to_running_time (seg, GST_FORMAT_TIME, ts),
-          GST_BUFFER_DURATION (buf), f.width, f.height);
-    }
-    const uint32_t *ids = ct_tracker_get_dropped (self->tracker, &n_dropped);
-    if (n_dropped > 0) {
-      dropped = g_array_new (FALSE, FALSE, sizeof (guint));
-      g_array_append_vals (dropped, ids, (guint) n_dropped);
-    }
-    ct_timing tm = ct_tracker_get_timing (self->tracker);
-    self->frames++;
+  ct_status st = track_locked (self, buf, &vf, &fs, &out, &err);
+  if (st == CT_OK)
     self->busy_ns += (guint64) (g_get_monotonic_time () - t0) * 1000;
-    self->klt_ns += (guint64) (tm.klt_ms * 1e6);
-    self->filter_ns += (guint64) (tm.filter_ms * 1e6);
-  }
   g_mutex_unlock (&self->lock);
   gst_video_frame_unmap (&vf);
-  g_free (roi_type);
+  g_free (fs.roi_type);
 
+  report_refusals (self);
   if (st != CT_OK) {
     GST_ELEMENT_ERROR (self, STREAM, FAILED, ("Tracking failed"),
         ("%s", err.message));
     return GST_FLOW_ERROR;
   }
-  if (msg != NULL)
-    gst_element_post_message (GST_ELEMENT (self),
-        gst_message_new_element (GST_OBJECT (self), msg));
-  for (guint i = 0; dropped != NULL && i < dropped->len; i++) {
-    guint id = g_array_index (dropped, guint, i);
-    GST_DEBUG_OBJECT (self, "track %u dropped", id);
-    g_signal_emit (self, signals[SIGNAL_TARGET_DROPPED], 0, id);
-    if (post)
-      gst_element_post_message (GST_ELEMENT (self),
-          gst_message_new_element (GST_OBJECT (self),
-              gst_structure_new ("cornertrack-dropped", "id", G_TYPE_UINT, id,
-                  NULL)));
-  }
-  if (dropped != NULL)
-    g_array_free (dropped, TRUE);
+  post_output (self, &out, fs.post_messages);
   return GST_FLOW_OK;
 }
 
@@ -576,72 +632,89 @@ stats_locked (GstCornerTrack * self)
       self->tracker ? ct_tracker_n_targets (self->tracker) : 0, NULL);
 }
 
-/* Where each tracker property lives in ct_params: set and get go through
- * this table rather than a case each, the C type following from the
- * property's: double, or int for int, boolean and enum properties. */
-G_STATIC_ASSERT (sizeof (ct_colour_search) == sizeof (int));
-
+/* The ct_params field behind each tracker property: its range, offset and
+ * C type come from the library's table (ct_params_find_range), so the
+ * property specs offer exactly what the tracker takes. */
 static const struct
 {
   guint prop;
-  gsize offset;
+  const gchar *field;
 } tracker_fields[] = {
-  {PROP_N_CORNERS, G_STRUCT_OFFSET (ct_params, n_corners)},
-  {PROP_N_PARTICLES, G_STRUCT_OFFSET (ct_params, n_particles)},
-  {PROP_ALPHA, G_STRUCT_OFFSET (ct_params, alpha)},
-  {PROP_SIGMA, G_STRUCT_OFFSET (ct_params, sigma)},
-  {PROP_TRA, G_STRUCT_OFFSET (ct_params, tra)},
-  {PROP_PATCH_RADIUS, G_STRUCT_OFFSET (ct_params, patch_radius)},
-  {PROP_RESAMPLE_THRESHOLD, G_STRUCT_OFFSET (ct_params, resample_threshold)},
-  {PROP_PROPOSAL_CORRECTION, G_STRUCT_OFFSET (ct_params, proposal_correction)},
-  {PROP_MAX_TARGETS, G_STRUCT_OFFSET (ct_params, max_targets)},
-  {PROP_LOST_TIMEOUT, G_STRUCT_OFFSET (ct_params, lost_timeout)},
-  {PROP_MAX_FEATURES, G_STRUCT_OFFSET (ct_params, klt.max_features)},
-  {PROP_COLOUR_SEARCH, G_STRUCT_OFFSET (ct_params, colour_search)},
-  {PROP_COLOUR_HOLD, G_STRUCT_OFFSET (ct_params, colour_hold)},
-  {PROP_SCALE_GAIN, G_STRUCT_OFFSET (ct_params, scale_gain)},
-  {PROP_DUPLICATE_IOU, G_STRUCT_OFFSET (ct_params, duplicate_iou)},
+  {PROP_N_CORNERS, "n_corners"},
+  {PROP_N_PARTICLES, "n_particles"},
+  {PROP_ALPHA, "alpha"},
+  {PROP_SIGMA, "sigma"},
+  {PROP_TRA, "tra"},
+  {PROP_PATCH_RADIUS, "patch_radius"},
+  {PROP_RESAMPLE_THRESHOLD, "resample_threshold"},
+  {PROP_PROPOSAL_CORRECTION, "proposal_correction"},
+  {PROP_MAX_TARGETS, "max_targets"},
+  {PROP_LOST_TIMEOUT, "lost_timeout"},
+  {PROP_MAX_FEATURES, "klt.max_features"},
+  {PROP_COLOUR_SEARCH, "colour_search"},
+  {PROP_COLOUR_HOLD, "colour_hold"},
+  {PROP_SCALE_GAIN, "scale_gain"},
+  {PROP_DUPLICATE_IOU, "duplicate_iou"},
 };
 
-/* Copies between a tracker property and its field; FALSE when prop_id is
- * not a tracker property. */
-static gboolean
-tracker_field (ct_params * params, guint prop_id, GValue * value,
+static const ct_param_range *
+tracker_range (guint prop_id)
+{
+  for (guint i = 0; i < G_N_ELEMENTS (tracker_fields); i++)
+    if (tracker_fields[i].prop == prop_id)
+      return ct_params_find_range (tracker_fields[i].field);
+  return NULL;
+}
+
+/* Copies between a tracker property's value and its field. */
+static void
+tracker_field (ct_params * params, const ct_param_range * r, GValue * value,
     gboolean set)
 {
-  for (guint i = 0; i < G_N_ELEMENTS (tracker_fields); i++) {
-    if (tracker_fields[i].prop != prop_id)
-      continue;
-    gpointer field = G_STRUCT_MEMBER_P (params, tracker_fields[i].offset);
-    switch (G_TYPE_FUNDAMENTAL (G_VALUE_TYPE (value))) {
-      case G_TYPE_DOUBLE:
-        if (set)
-          *(double *) field = g_value_get_double (value);
-        else
-          g_value_set_double (value, *(double *) field);
-        break;
-      case G_TYPE_BOOLEAN:
-        if (set)
-          *(int *) field = g_value_get_boolean (value);
-        else
-          g_value_set_boolean (value, *(int *) field);
-        break;
-      case G_TYPE_ENUM:
-        if (set)
-          *(int *) field = g_value_get_enum (value);
-        else
-          g_value_set_enum (value, *(int *) field);
-        break;
-      default:
-        if (set)
-          *(int *) field = g_value_get_int (value);
-        else
-          g_value_set_int (value, *(int *) field);
-        break;
-    }
-    return TRUE;
+  switch (G_TYPE_FUNDAMENTAL (G_VALUE_TYPE (value))) {
+    case G_TYPE_DOUBLE:
+      if (set)
+        ct_params_set (params, r, g_value_get_double (value));
+      else
+        g_value_set_double (value, ct_params_get (params, r));
+      break;
+    case G_TYPE_BOOLEAN:
+      if (set)
+        ct_params_set (params, r, g_value_get_boolean (value));
+      else
+        g_value_set_boolean (value, ct_params_get (params, r) != 0);
+      break;
+    case G_TYPE_ENUM:
+      if (set)
+        ct_params_set (params, r, g_value_get_enum (value));
+      else
+        g_value_set_enum (value, (gint) ct_params_get (params, r));
+      break;
+    default:
+      if (set)
+        ct_params_set (params, r, g_value_get_int (value));
+      else
+        g_value_set_int (value, (gint) ct_params_get (params, r));
+      break;
   }
-  return FALSE;
+}
+
+/* True when a property that applies at start is set after it: refused with
+ * a warning, as its value could only be read back, never used. */
+static gboolean
+refuse_while_running (GstCornerTrack * self, GParamSpec * pspec)
+{
+  if (!(pspec->flags & GST_PARAM_MUTABLE_READY))
+    return FALSE;
+  GST_OBJECT_LOCK (self);
+  gboolean running = GST_STATE (self) > GST_STATE_READY
+      || GST_STATE_PENDING (self) > GST_STATE_READY;
+  GST_OBJECT_UNLOCK (self);
+  if (running)
+    GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS,
+        ("Property %s applies at start only; set it in the READY or NULL "
+            "state. Ignored.", pspec->name), (NULL));
+  return running;
 }
 
 static void
@@ -649,8 +722,12 @@ gst_corner_track_set_property (GObject * object, guint prop_id,
     const GValue * value, GParamSpec * pspec)
 {
   GstCornerTrack *self = GST_CORNER_TRACK (object);
+  if (refuse_while_running (self, pspec))
+    return;
+  const ct_param_range *r = tracker_range (prop_id);
   GST_OBJECT_LOCK (self);
-  if (tracker_field (&self->params, prop_id, (GValue *) value, TRUE)) {
+  if (r != NULL) {
+    tracker_field (&self->params, r, (GValue *) value, TRUE);
     GST_OBJECT_UNLOCK (self);
     return;
   }
@@ -695,8 +772,10 @@ gst_corner_track_get_property (GObject * object, guint prop_id,
     g_mutex_unlock (&self->lock);
     return;
   }
+  const ct_param_range *r = tracker_range (prop_id);
   GST_OBJECT_LOCK (self);
-  if (tracker_field (&self->params, prop_id, value, FALSE)) {
+  if (r != NULL) {
+    tracker_field (&self->params, r, value, FALSE);
     GST_OBJECT_UNLOCK (self);
     return;
   }
@@ -734,6 +813,7 @@ gst_corner_track_finalize (GObject * object)
   g_free (self->targets);
   g_free (self->roi_type);
   g_free (self->init_from_meta);
+  g_free (self->first_refusal);
   g_array_free (self->pending, TRUE);
   g_mutex_clear (&self->lock);
   G_OBJECT_CLASS (parent_class)->finalize (object);
@@ -741,6 +821,22 @@ gst_corner_track_finalize (GObject * object)
 
 #define TRACKER_FLAGS \
     (G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_READY)
+
+/* A numeric tracker property's spec, its range and default the library's. */
+static GParamSpec *
+tracker_pspec (guint prop_id, const gchar * name, const gchar * nick,
+    const gchar * blurb)
+{
+  ct_params def;
+  ct_params_init (&def);
+  const ct_param_range *r = tracker_range (prop_id);
+  gdouble v = ct_params_get (&def, r);
+  if (r->type == CT_PARAM_DOUBLE)
+    return g_param_spec_double (name, nick, blurb, r->min, r->max, v,
+        TRACKER_FLAGS);
+  return g_param_spec_int (name, nick, blurb, (gint) r->min, (gint) r->max,
+      (gint) v, TRACKER_FLAGS);
+}
 
 GType
 gst_corner_track_colour_search_get_type (void)
@@ -782,18 +878,16 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * Applies from the next start.
    */
   g_object_class_install_property (gobject_class, PROP_N_CORNERS,
-      g_param_spec_int ("n-corners", "Corners",
-          "Corners in each target's state (applies at start)", 1, 32,
-          def.n_corners, TRACKER_FLAGS));
+      tracker_pspec (PROP_N_CORNERS, "n-corners", "Corners",
+          "Corners in each target's state (applies at start)"));
   /**
    * GstCornerTrack:n-particles:
    *
    * Particles per target (160 in the paper).
    */
   g_object_class_install_property (gobject_class, PROP_N_PARTICLES,
-      g_param_spec_int ("n-particles", "Particles",
-          "Particles per target (applies at start)", 1, 4096,
-          def.n_particles, TRACKER_FLAGS));
+      tracker_pspec (PROP_N_PARTICLES, "n-particles", "Particles",
+          "Particles per target (applies at start)"));
   /**
    * GstCornerTrack:alpha:
    *
@@ -801,37 +895,35 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * 1 - alpha.
    */
   g_object_class_install_property (gobject_class, PROP_ALPHA,
-      g_param_spec_double ("alpha", "Alpha",
+      tracker_pspec (PROP_ALPHA, "alpha", "Alpha",
           "Shape weight of the likelihood; colour gets 1 - alpha "
-          "(applies at start)", 0.0, 1.0, def.alpha, TRACKER_FLAGS));
+          "(applies at start)"));
   /**
    * GstCornerTrack:sigma:
    *
    * Standard deviation of the proposal (eq. 5), pixels.
    */
   g_object_class_install_property (gobject_class, PROP_SIGMA,
-      g_param_spec_double ("sigma", "Sigma",
-          "Proposal standard deviation in pixels (applies at start)", 0.001,
-          50.0, def.sigma, TRACKER_FLAGS));
+      tracker_pspec (PROP_SIGMA, "sigma", "Sigma",
+          "Proposal standard deviation in pixels (applies at start)"));
   /**
    * GstCornerTrack:tra:
    *
    * Frames a corner may stay without a feature before re-association (Tra).
    */
   g_object_class_install_property (gobject_class, PROP_TRA,
-      g_param_spec_int ("tra", "Tra",
+      tracker_pspec (PROP_TRA, "tra", "Tra",
           "Frames a corner coasts before it is re-associated "
-          "(applies at start)", 1, 1000, def.tra, TRACKER_FLAGS));
+          "(applies at start)"));
   /**
    * GstCornerTrack:patch-radius:
    *
    * Radius h of the colour patch around each corner, pixels.
    */
   g_object_class_install_property (gobject_class, PROP_PATCH_RADIUS,
-      g_param_spec_double ("patch-radius", "Patch radius",
+      tracker_pspec (PROP_PATCH_RADIUS, "patch-radius", "Patch radius",
           "Radius of each corner's colour histogram patch in pixels "
-          "(applies at start)", 1.0, 64.0, def.patch_radius,
-          TRACKER_FLAGS));
+          "(applies at start)"));
   /**
    * GstCornerTrack:resample-threshold:
    *
@@ -839,10 +931,9 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * pixels; 0 resamples every frame.
    */
   g_object_class_install_property (gobject_class, PROP_RESAMPLE_THRESHOLD,
-      g_param_spec_double ("resample-threshold", "Resample threshold",
+      tracker_pspec (PROP_RESAMPLE_THRESHOLD, "resample-threshold", "Resample threshold",
           "Spread of the estimate in pixels above which particles are "
-          "resampled (applies at start)", 0.0, 1000.0,
-          def.resample_threshold, TRACKER_FLAGS));
+          "resampled (applies at start)"));
   /**
    * GstCornerTrack:proposal-correction:
    *
@@ -875,10 +966,9 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * matches its box at least this well (Bhattacharyya coefficient).
    */
   g_object_class_install_property (gobject_class, PROP_COLOUR_HOLD,
-      g_param_spec_double ("colour-hold", "Colour hold",
+      tracker_pspec (PROP_COLOUR_HOLD, "colour-hold", "Colour hold",
           "Colour match of the box that keeps a target without corners "
-          "tracking (applies at start)", 0.0, 1.0, def.colour_hold,
-          TRACKER_FLAGS));
+          "tracking (applies at start)"));
   /**
    * GstCornerTrack:scale-gain:
    *
@@ -886,9 +976,9 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * each frame: 1 follows the corners, 0 keeps the first box's size.
    */
   g_object_class_install_property (gobject_class, PROP_SCALE_GAIN,
-      g_param_spec_double ("scale-gain", "Scale gain",
+      tracker_pspec (PROP_SCALE_GAIN, "scale-gain", "Scale gain",
           "Fraction of the corners' scale change the box takes each frame "
-          "(applies at start)", 0.0, 1.0, def.scale_gain, TRACKER_FLAGS));
+          "(applies at start)"));
   /**
    * GstCornerTrack:duplicate-iou:
    *
@@ -897,10 +987,9 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * after #GstCornerTrack:lost-timeout frames). 1 turns it off.
    */
   g_object_class_install_property (gobject_class, PROP_DUPLICATE_IOU,
-      g_param_spec_double ("duplicate-iou", "Duplicate IoU",
+      tracker_pspec (PROP_DUPLICATE_IOU, "duplicate-iou", "Duplicate IoU",
           "Overlap above which the worse of two tracks is lost; 1: off "
-          "(applies at start)", 1e-6, 1.0, def.duplicate_iou,
-          TRACKER_FLAGS));
+          "(applies at start)"));
   /**
    * GstCornerTrack:seed:
    *
@@ -917,28 +1006,25 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * Targets followed at once at most; more are refused with a warning.
    */
   g_object_class_install_property (gobject_class, PROP_MAX_TARGETS,
-      g_param_spec_int ("max-targets", "Maximum targets",
-          "Targets followed at once at most (applies at start)", 1, 1024,
-          def.max_targets, TRACKER_FLAGS));
+      tracker_pspec (PROP_MAX_TARGETS, "max-targets", "Maximum targets",
+          "Targets followed at once at most (applies at start)"));
   /**
    * GstCornerTrack:lost-timeout:
    *
    * Consecutive lost frames after which a track is dropped.
    */
   g_object_class_install_property (gobject_class, PROP_LOST_TIMEOUT,
-      g_param_spec_int ("lost-timeout", "Lost timeout",
+      tracker_pspec (PROP_LOST_TIMEOUT, "lost-timeout", "Lost timeout",
           "Frames a track may stay lost before it is dropped "
-          "(applies at start)", 0, 100000, def.lost_timeout,
-          TRACKER_FLAGS));
+          "(applies at start)"));
   /**
    * GstCornerTrack:max-features:
    *
    * KLT features kept at most, for all targets together.
    */
   g_object_class_install_property (gobject_class, PROP_MAX_FEATURES,
-      g_param_spec_int ("max-features", "Maximum features",
-          "KLT features kept at most (applies at start)", 1, 100000,
-          def.klt.max_features, TRACKER_FLAGS));
+      tracker_pspec (PROP_MAX_FEATURES, "max-features", "Maximum features",
+          "KLT features kept at most (applies at start)"));
   /**
    * GstCornerTrack:targets:
    *
@@ -1084,7 +1170,7 @@ gst_corner_track_init (GstCornerTrack * self)
   self->seed = DEFAULT_SEED;
   self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
   self->post_messages = DEFAULT_POST_MESSAGES;
-  self->pending = g_array_new (FALSE, FALSE, sizeof (ct_box));
+  self->pending = g_array_new (FALSE, FALSE, sizeof (pending_box));
   g_mutex_init (&self->lock);
   /* GstVideoFilter turns QoS on, which drops late buffers before they reach
    * us: a tracker must see every frame, and none may leave without meta. */

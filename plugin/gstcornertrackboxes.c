@@ -1,3 +1,4 @@
+/* The `targets` property's parser. */
 #include "gstcornertrackboxes.h"
 
 #include <errno.h>
@@ -14,7 +15,9 @@ parse_number (const gchar ** p, gfloat * out)
     (*p)++;
   errno = 0;
   gdouble v = g_ascii_strtod (*p, &end);
-  if (end == *p || errno != 0 || !isfinite (v))
+  /* Beyond CT_BOX_LIMIT a float no longer counts pixels (and past FLT_MAX
+   * it is infinite). */
+  if (end == *p || errno != 0 || !(fabs (v) <= CT_BOX_LIMIT))
     return FALSE;
   *out = (gfloat) v;
   *p = end;
@@ -46,11 +49,12 @@ gst_corner_track_parse_boxes (const gchar * text, GError ** error)
         ok = *p++ == ',';
     }
     ok = ok && *p == '\0';
-    if (!ok || v[2] <= 0 || v[3] <= 0) {
+    if (!ok || v[2] < 1 || v[3] < 1) {
       g_set_error (error, GST_RESOURCE_ERROR, GST_RESOURCE_ERROR_SETTINGS,
           "target %u \"%s\": %s", i + 1, items[i], ok
-          ? "width and height must be positive"
-          : "expected x,y,w,h (pixels, boxes separated by ';')");
+          ? "width and height must be 1 px at least"
+          : "expected x,y,w,h (pixels within +-2^24, boxes separated by "
+          "';')");
       g_strfreev (items);
       g_array_free (boxes, TRUE);
       return NULL;

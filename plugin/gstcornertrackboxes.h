@@ -5,13 +5,14 @@
 
 #include <glib.h>
 
-#include "ct-image.h"
+#include "ct-box.h"
 
 G_BEGIN_DECLS
 
 /* Parses text into an array of ct_box; NULL or "" gives an empty array. On a
- * syntax error, or a box whose width or height is not positive, returns NULL
- * and sets error with the offending box's position and text. */
+ * syntax error, a number beyond CT_BOX_LIMIT, or a box under 1 px wide or
+ * high, returns NULL and sets error with the offending box's position and
+ * text. */
 GArray *gst_corner_track_parse_boxes (const gchar * text, GError ** error);
 
 G_END_DECLS

@@ -33,6 +33,10 @@
 
 #include <math.h>
 
+#include "ct-box.h"
+#include "ct-tracker.h"
+#include "gstcornertrackformats.h"
+
 GST_DEBUG_CATEGORY_STATIC (gst_corner_track_overlay_debug);
 #define GST_CAT_DEFAULT gst_corner_track_overlay_debug
 
@@ -73,15 +77,10 @@ struct _GstCornerTrackOverlay
   guint64 frame;
 };
 
-#define VIDEO_FORMATS \
-    "{ RGB, BGR, RGBx, BGRx, xRGB, xBGR, RGBA, BGRA, ARGB, ABGR, I420, NV12 }"
-
 static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS,
-    GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
 static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS,
-    GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS)));
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
 
 #define gst_corner_track_overlay_parent_class parent_class
 G_DEFINE_TYPE (GstCornerTrackOverlay, gst_corner_track_overlay,
@@ -96,7 +95,7 @@ static const guint8 digits[10][5] = {
   {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7},
 };
 
-/* A colour in the frame's own components: R, G, B or Y, U, V. */
+/* A colour in the frame's own components: R, G, B, or Y, U, V, or Y. */
 typedef struct
 {
   guint8 c[3];
@@ -119,10 +118,8 @@ colour_for (const GstVideoFrame * f, gint id)
   }
   colour out;
   gint R = (gint) (r * 255), G = (gint) (g * 255), B = (gint) (b * 255);
-  if (GST_VIDEO_FORMAT_INFO_IS_YUV (f->info.finfo)) {
-    out.c[0] = (guint8) ((66 * R + 129 * G + 25 * B + 128) / 256 + 16);
-    out.c[1] = (guint8) ((-38 * R - 74 * G + 112 * B + 128) / 256 + 128);
-    out.c[2] = (guint8) ((112 * R - 94 * G - 18 * B + 128) / 256 + 128);
+  if (!GST_VIDEO_FORMAT_INFO_IS_RGB (f->info.finfo)) {
+    ct_rgb_to_yuv (R, G, B, out.c);
   } else {
     out.c[0] = (guint8) R;
     out.c[1] = (guint8) G;
@@ -138,7 +135,7 @@ put (GstVideoFrame * f, gint x, gint y, const colour * col)
       || y >= GST_VIDEO_FRAME_HEIGHT (f))
     return;
   const GstVideoFormatInfo *fi = f->info.finfo;
-  for (guint c = 0; c < 3; c++) {
+  for (guint c = 0; c < GST_VIDEO_FRAME_N_COMPONENTS (f) && c < 3; c++) {
     gint cx = GST_VIDEO_FORMAT_INFO_SCALE_WIDTH (fi, c, x + 1) - 1;
     gint cy = GST_VIDEO_FORMAT_INFO_SCALE_HEIGHT (fi, c, y + 1) - 1;
     guint8 *data = GST_VIDEO_FRAME_COMP_DATA (f, c);
@@ -255,10 +252,16 @@ gst_corner_track_overlay_transform_frame_ip (GstVideoFilter * filter,
     /* Meta without an id still gets a colour of its own. */
     gint id = roi->id != 0 ? roi->id : -(++index);
     colour col = colour_for (f, id);
-    draw_box (f, roi->x, roi->y, roi->w, roi->h, lw, &col);
+    /* Any element may write the meta: its box is clipped before drawing. */
+    ct_box box = { roi->x, roi->y, roi->w, roi->h };
+    ct_rect r;
+    if (!ct_box_to_rect (&box, GST_VIDEO_FRAME_WIDTH (f),
+            GST_VIDEO_FRAME_HEIGHT (f), &r))
+      continue;
+    draw_box (f, r.x, r.y, r.w, r.h, lw, &col);
     if (roi->id > 0)
-      draw_number (f, roi->x + lw + 1, roi->y + lw + 1, (guint) roi->id,
-          scale, &col);
+      draw_number (f, r.x + lw + 1, r.y + lw + 1, (guint) roi->id, scale,
+          &col);
     GstStructure *s = gst_video_region_of_interest_meta_get_param (roi,
         "cornertrack");
     if (s == NULL)
@@ -268,7 +271,7 @@ gst_corner_track_overlay_transform_frame_ip (GstVideoFilter * filter,
     if (trail_length <= 0)
       continue;
     trail *t = trail_for (self, id);
-    point p = { roi->x + roi->w / 2.0f, roi->y + roi->h / 2.0f };
+    point p = { r.x + r.w / 2.0f, r.y + r.h / 2.0f };
     g_array_append_val (t->points, p);
     if (t->points->len > (guint) trail_length)
       g_array_remove_range (t->points, 0, t->points->len - trail_length);

@@ -5,6 +5,7 @@ gstcornertrack = shared_module('gstcornertrack',
   'plugin.c',
   'gstcornertrack.c',
   'gstcornertrackboxes.c',
+  'gstcornertrackformats.c',
   'gstcornertrackmeta.c',
   'gstcornertrackoverlay.c',
   # GST_PLUGIN_DEFINE leaves its reserved fields to zero-initialisation.

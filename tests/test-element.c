@@ -456,7 +456,14 @@ GST_START_TEST (test_bad_targets)
   fail_unless (strstr (text, "garbage") != NULL, "%s", text);
   g_free (text);
   text = start_error ("10,10,0,5");
-  fail_unless (text != NULL && strstr (text, "positive") != NULL, "%s", text);
+  fail_unless (text != NULL && strstr (text, "1 px") != NULL, "%s", text);
+  g_free (text);
+  /* Under a pixel, and past what a float holds, fail the start too. */
+  text = start_error ("0.4,0.4,0.4,0.4");
+  fail_unless (text != NULL && strstr (text, "1 px") != NULL, "%s", text);
+  g_free (text);
+  text = start_error ("0,0,1e39,1e39");
+  fail_unless (text != NULL && strstr (text, "x,y,w,h") != NULL, "%s", text);
   g_free (text);
   text = start_error ("10,10,20,20;30,30,40");
   fail_unless (text != NULL && strstr (text, "target 2") != NULL, "%s", text);
@@ -611,7 +618,7 @@ GST_START_TEST (test_unsupported_format)
 {
   GstHarness *h = gst_harness_new ("cornertrack");
   gst_harness_set_src_caps_str (h,
-      "video/x-raw,format=GRAY8,width=64,height=64,framerate=25/1");
+      "video/x-raw,format=YUY2,width=64,height=64,framerate=25/1");
   GstBuffer *buf = gst_buffer_new_allocate (NULL, 64 * 64, NULL);
   fail_unless_equals_int (gst_harness_push (h, buf), GST_FLOW_NOT_NEGOTIATED);
   gst_harness_teardown (h);

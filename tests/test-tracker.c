@@ -77,10 +77,25 @@ START_TEST (test_add_rejects_bad_boxes)
   ct_box zero = { 10, 10, 0, 20 };
   ck_assert_int_eq (ct_tracker_add_target (tracker, &zero, 0, NULL, &err),
       CT_ERR_INVALID);
-  ck_assert_ptr_nonnull (strstr (err.message, "no area"));
+  ck_assert_ptr_nonnull (strstr (err.message, "1x1 px"));
   ct_box nan = { NAN, 10, 10, 10 };
   ck_assert_int_eq (ct_tracker_add_target (tracker, &nan, 0, NULL, &err),
       CT_ERR_INVALID);
+  /* Beyond what a float counts in whole pixels (it crashed the colour
+   * search), and under a pixel (never published). */
+  ct_box far = { 3e9f, 10, 10, 10 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &far, 0, NULL, &err),
+      CT_ERR_INVALID);
+  ct_box wide = { 0, 0, 2 * CT_BOX_LIMIT, 10 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &wide, 0, NULL, &err),
+      CT_ERR_INVALID);
+  ct_box speck = { 0, 0, 0.4f, 0.4f };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &speck, 0, NULL, &err),
+      CT_ERR_INVALID);
+  ct_box edge = { -CT_BOX_LIMIT, CT_BOX_LIMIT, 1, 1 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &edge, 0, NULL, &err),
+      CT_OK);
+  ct_tracker_reset (tracker);
   ck_assert_int_eq (ct_tracker_add_target (tracker, NULL, 0, NULL, &err),
       CT_ERR_INVALID);
   ck_assert_int_eq (ct_tracker_n_targets (tracker), 0);
@@ -101,8 +116,11 @@ START_TEST (test_ids)
       CT_ERR_INVALID);
   ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &d, NULL), CT_OK);
   ck_assert_uint_eq (d, 11);
-  ck_assert_int_eq (ct_tracker_remove_target (tracker, a), CT_OK);
-  ck_assert_int_eq (ct_tracker_remove_target (tracker, a), CT_ERR_NOT_FOUND);
+  ck_assert_int_eq (ct_tracker_remove_target (tracker, a, NULL), CT_OK);
+  ct_error err;
+  ck_assert_int_eq (ct_tracker_remove_target (tracker, a, &err),
+      CT_ERR_NOT_FOUND);
+  ck_assert_ptr_nonnull (strstr (err.message, "no target"));
   /* Ids are never reused, not after removal and not after a reset. */
   ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, &e, NULL), CT_OK);
   ck_assert_uint_eq (e, 12);

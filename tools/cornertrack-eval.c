@@ -5,8 +5,8 @@
  *   cornertrack-eval --input PATH --init INIT.txt --output TRACKS.txt
  *       [--from N] [--to N] [--prop NAME=VALUE ...] [--video OUT.avi]
  *
- * PATH is anything decodebin plays, or an image pattern such as
- * img/%04d.jpg (first index 1, or --from). */
+ * PATH is anything decodebin plays, or, when no file has that name, an
+ * image pattern such as img/%04d.jpg (first index 1, or --from). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,6 +14,7 @@
 #include <gst/gst.h>
 #include <gst/video/video.h>
 
+#include "ct-box.h"
 #include "ct-eval-init.h"
 
 typedef struct
@@ -21,12 +22,12 @@ typedef struct
   GstElement *pipeline, *tracker;
   GArray *init;        /* ct_eval_init, by frame */
   guint next_init;
-  GHashTable *ids;     /* track id -> the init file's id */
+  GHashTable *ids;     /* track id -> the init file's id (any, 0 too) */
   int from, to;
   int frame;           /* 1-based index of the frame at the tracker's sink */
   int width, height;
   int written;
-  gboolean keep_lost, failed;
+  gboolean keep_lost, failed, write_failed;
   FILE *out;
   GMainLoop *loop;
 } eval;
@@ -89,8 +90,7 @@ on_sink_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
       break;
     ev->next_init++;
     const ct_box *b = &row->box;
-    if (b->x >= ev->width || b->y >= ev->height || b->x + b->w <= 0
-        || b->y + b->h <= 0) {
+    if (!ct_box_in_frame (b, ev->width, ev->height)) {
       fail (ev, "id %u at frame %d: box %g,%g,%g,%g (1-based) lies outside "
           "the %dx%d frame", row->id, row->frame, b->x + 1, b->y + 1, b->w,
           b->h, ev->width, ev->height);
@@ -128,13 +128,16 @@ on_src_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
     const gchar *st = gst_structure_get_string (p, "state");
     if (!ev->keep_lost && g_strcmp0 (st, "lost") == 0)
       continue;
-    gpointer gt = g_hash_table_lookup (ev->ids, GINT_TO_POINTER (roi->id));
-    if (gt == NULL)
+    gpointer gt;
+    if (!g_hash_table_lookup_extended (ev->ids, GINT_TO_POINTER (roi->id),
+            NULL, &gt))
       continue;
     gdouble conf = 0;
     gst_structure_get_double (p, "confidence", &conf);
-    fprintf (ev->out, "%d,%u,%u,%u,%u,%u,%.3f,-1,-1,-1\n", ev->frame,
-        GPOINTER_TO_UINT (gt), roi->x + 1, roi->y + 1, roi->w, roi->h, conf);
+    if (fprintf (ev->out, "%d,%u,%u,%u,%u,%u,%.3f,-1,-1,-1\n", ev->frame,
+            GPOINTER_TO_UINT (gt), roi->x + 1, roi->y + 1, roi->w, roi->h,
+            conf) < 0)
+      ev->write_failed = TRUE;
     ev->written++;
   }
   return GST_PAD_PROBE_OK;
@@ -171,38 +174,207 @@ on_message (GstBus * bus, GstMessage * msg, gpointer data)
   return TRUE;
 }
 
-/* The source part of the pipeline for a file or an image pattern. */
-static gchar *
-source_description (const gchar * input, int from, GError ** error)
+/* True when text is an image pattern multifilesrc can expand: one %d
+ * conversion (flags 0 or -, a width of two digits at most) and %% for a
+ * literal %. Anything else would reach printf as a format. */
+static gboolean
+valid_pattern (const gchar * text)
 {
-  gchar *quoted = g_strescape (input, NULL);
-  gchar *desc;
-  if (strchr (input, '%') != NULL) {
-    gchar *first = g_strdup_printf (input, from > 1 ? from : 1);
-    gboolean exists = g_file_test (first, G_FILE_TEST_IS_REGULAR);
-    g_free (first);
-    if (!exists) {
-      g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_NOENT,
-          "no image %s for index %d", input, from > 1 ? from : 1);
-      g_free (quoted);
-      return NULL;
+  int conversions = 0;
+  for (const gchar * p = text; *p; p++) {
+    if (*p != '%')
+      continue;
+    if (p[1] == '%') {
+      p++;
+      continue;
     }
-    const gchar *caps = g_str_has_suffix (input, ".png") ? "image/png"
-        : "image/jpeg";
-    desc = g_strdup_printf ("multifilesrc location=\"%s\" index=%d "
-        "caps=\"%s,framerate=30/1\" ! decodebin", quoted,
-        from > 1 ? from : 1, caps);
-  } else {
-    if (!g_file_test (input, G_FILE_TEST_IS_REGULAR)) {
-      g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_NOENT,
-          "no such file: %s", input);
-      g_free (quoted);
-      return NULL;
-    }
-    desc = g_strdup_printf ("filesrc location=\"%s\" ! decodebin", quoted);
+    p++;
+    if (*p == '0' || *p == '-')
+      p++;
+    for (int digits = 0; g_ascii_isdigit (*p); p++)
+      if (++digits > 2)
+        return FALSE;
+    if (*p != 'd')
+      return FALSE;
+    conversions++;
   }
-  g_free (quoted);
-  return desc;
+  return conversions == 1;
+}
+
+static GstElement *
+make (const gchar * factory, GError ** error)
+{
+  GstElement *e = gst_element_factory_make (factory, NULL);
+  if (e == NULL)
+    g_set_error (error, GST_CORE_ERROR, GST_CORE_ERROR_MISSING_PLUGIN,
+        "no element %s%s", factory, g_str_has_prefix (factory, "cornertrack")
+        ? " (is the cornertrack plugin on GST_PLUGIN_PATH?)"
+        : " (is its GStreamer plugin installed?)");
+  return e;
+}
+
+/* Adds factory to bin and links it after prev; NULL on failure. */
+static GstElement *
+append (GstBin * bin, GstElement * prev, const gchar * factory,
+    GError ** error)
+{
+  GstElement *e = make (factory, error);
+  if (e == NULL)
+    return NULL;
+  gst_bin_add (bin, e);
+  if (!gst_element_link (prev, e)) {
+    g_set_error (error, GST_CORE_ERROR, GST_CORE_ERROR_NEGOTIATION,
+        "could not link %s after %s", factory, GST_OBJECT_NAME (prev));
+    return NULL;
+  }
+  return e;
+}
+
+/* The number of colour components of a JPEG file, from its first
+ * start-of-frame marker; 0 when it cannot be read. */
+static int
+jpeg_components (const gchar * path)
+{
+  gchar *data = NULL;
+  gsize len = 0;
+  int n = 0;
+  if (!g_file_get_contents (path, &data, &len, NULL))
+    return 0;
+  const guint8 *d = (const guint8 *) data;
+  for (gsize i = 2; i + 9 < len && d[i] == 0xFF;) {
+    guint8 marker = d[i + 1];
+    gsize seg = ((gsize) d[i + 2] << 8) | d[i + 3];
+    /* SOF0..SOF15 but DHT (C4), JPG (C8) and DAC (CC). */
+    if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8
+        && marker != 0xCC) {
+      n = d[i + 9];
+      break;
+    }
+    i += 2 + seg;
+  }
+  g_free (data);
+  return n;
+}
+
+/* The source for a file, or for an image pattern from index first: a
+ * filesrc for decodebin, or a multifilesrc. GStreamer 1.22's jpegdec fails
+ * on one-component (grayscale) JPEGs ("Decode error #23"), so those go to
+ * libav's decoder, which gives GRAY8. Adds the elements to bin and returns
+ * the last; *decoded tells whether it gives raw video already. */
+static GstElement *
+add_source (GstBin * bin, const gchar * input, int first, gboolean * decoded,
+    GError ** error)
+{
+  *decoded = FALSE;
+  if (g_file_test (input, G_FILE_TEST_IS_REGULAR)) {
+    GstElement *src = make ("filesrc", error);
+    if (src == NULL)
+      return NULL;
+    g_object_set (src, "location", input, NULL);
+    gst_bin_add (bin, src);
+    return src;
+  }
+  if (!valid_pattern (input)) {
+    g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_NOENT,
+        "no such file: %s (nor an image pattern with one %%d)", input);
+    return NULL;
+  }
+  gchar *path = g_strdup_printf (input, first);
+  gboolean exists = g_file_test (path, G_FILE_TEST_IS_REGULAR);
+  gboolean png = g_str_has_suffix (input, ".png");
+  gboolean gray_jpeg = exists && !png && jpeg_components (path) == 1;
+  g_free (path);
+  if (!exists) {
+    g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_NOENT,
+        "no image %s for index %d", input, first);
+    return NULL;
+  }
+  GstElement *src = make ("multifilesrc", error);
+  if (src == NULL)
+    return NULL;
+  GstCaps *caps = gst_caps_new_simple (png ? "image/png" : "image/jpeg",
+      "framerate", GST_TYPE_FRACTION, 30, 1, NULL);
+  g_object_set (src, "location", input, "index", first, "caps", caps, NULL);
+  gst_caps_unref (caps);
+  gst_bin_add (bin, src);
+  if (!gray_jpeg)
+    return src;
+  *decoded = TRUE;
+  return append (bin, src, "avdec_mjpeg", error);
+}
+
+static void
+on_decoded_pad (GstElement * decodebin, GstPad * pad, gpointer convert)
+{
+  GstPad *sink = gst_element_get_static_pad (convert, "sink");
+  if (!gst_pad_is_linked (sink))
+    gst_pad_link (pad, sink);
+  gst_object_unref (sink);
+}
+
+/* The elements after cornertrack: the annotated video, or a fakesink. */
+static gboolean
+add_sink (GstBin * bin, GstElement * tracker, const gchar * video,
+    GError ** error)
+{
+  if (video == NULL) {
+    GstElement *sink = append (bin, tracker, "fakesink", error);
+    if (sink != NULL)
+      g_object_set (sink, "sync", FALSE, NULL);
+    return sink != NULL;
+  }
+  GstElement *e = append (bin, tracker, "cornertrackoverlay", error);
+  e = e ? append (bin, e, "videoconvert", error) : NULL;
+  GstElement *enc = e ? append (bin, e, "avenc_msmpeg4", error) : NULL;
+  if (enc != NULL) {
+    gst_util_set_object_arg (G_OBJECT (enc), "pass", "quant");
+    g_object_set (enc, "quantizer", 3.0f, NULL);
+  }
+  e = enc ? append (bin, enc, "avimux", error) : NULL;
+  e = e ? append (bin, e, "filesink", error) : NULL;
+  if (e != NULL)
+    g_object_set (e, "location", video, NULL);
+  return e != NULL;
+}
+
+/* source ! decodebin (or the decoder add_source chose) ! videoconvert !
+ * cornertrack ! sink, built from objects so that no path is ever parsed as
+ * a pipeline description. */
+static gboolean
+build_pipeline (eval * ev, const gchar * input, int first,
+    const gchar * video, GError ** error)
+{
+  ev->pipeline = gst_pipeline_new ("cornertrack-eval");
+  GstBin *bin = GST_BIN (ev->pipeline);
+  gboolean decoded;
+  GstElement *src = add_source (bin, input, first, &decoded, error);
+  if (src == NULL)
+    return FALSE;
+  GstElement *convert;
+  if (decoded) {
+    convert = append (bin, src, "videoconvert", error);
+    if (convert == NULL)
+      return FALSE;
+  } else {
+    GstElement *decode = make ("decodebin", error);
+    convert = decode ? make ("videoconvert", error) : NULL;
+    if (convert == NULL) {
+      if (decode != NULL)
+        gst_object_unref (decode);
+      return FALSE;
+    }
+    gst_bin_add_many (bin, decode, convert, NULL);
+    gst_element_link (src, decode);
+    g_signal_connect (decode, "pad-added", G_CALLBACK (on_decoded_pad),
+        convert);
+  }
+  ev->tracker = make ("cornertrack", error);
+  if (ev->tracker == NULL)
+    return FALSE;
+  /* The eval keeps its own reference, as gst_bin_get_by_name would. */
+  gst_bin_add (bin, gst_object_ref (ev->tracker));
+  gst_element_link (convert, ev->tracker);
+  return add_sink (bin, ev->tracker, video, error);
 }
 
 /* Sets a writable property from text; FALSE for an unknown property or a
@@ -223,6 +395,99 @@ set_property (GstElement * element, const gchar * name, const gchar * text)
     g_object_set_property (G_OBJECT (element), name, &v);
   g_value_unset (&v);
   return ok;
+}
+
+static gboolean
+set_properties (GstElement * tracker, gchar ** props)
+{
+  for (int i = 0; props != NULL && props[i] != NULL; i++) {
+    gchar **kv = g_strsplit (props[i], "=", 2);
+    gboolean ok = kv[1] != NULL && set_property (tracker, kv[0], kv[1]);
+    g_strfreev (kv);
+    if (!ok) {
+      fprintf (stderr, "cornertrack-eval: --prop %s: no such cornertrack "
+          "property, no value, or a value outside its range\n", props[i]);
+      return FALSE;
+    }
+  }
+  return TRUE;
+}
+
+/* Runs the pipeline to the end of the frames; the bus watch reports. */
+static gdouble
+run_pipeline (eval * ev)
+{
+  ev->ids = g_hash_table_new (NULL, NULL);
+  ev->loop = g_main_loop_new (NULL, FALSE);
+  GstPad *sinkpad = gst_element_get_static_pad (ev->tracker, "sink");
+  GstPad *srcpad = gst_element_get_static_pad (ev->tracker, "src");
+  gst_pad_add_probe (sinkpad, GST_PAD_PROBE_TYPE_BUFFER, on_sink_buffer, ev,
+      NULL);
+  gst_pad_add_probe (srcpad, GST_PAD_PROBE_TYPE_BUFFER, on_src_buffer, ev,
+      NULL);
+  gst_object_unref (sinkpad);
+  gst_object_unref (srcpad);
+  GstBus *bus = gst_element_get_bus (ev->pipeline);
+  gst_bus_add_watch (bus, on_message, ev);
+
+  gint64 t0 = g_get_monotonic_time ();
+  /* A failed start has posted its reason: the loop hears it first. */
+  if (gst_element_set_state (ev->pipeline, GST_STATE_PLAYING)
+      == GST_STATE_CHANGE_FAILURE) {
+    GstMessage *m = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
+    if (m != NULL) {
+      on_message (bus, m, ev);
+      gst_message_unref (m);
+    } else {
+      fail (ev, "the pipeline would not start");
+    }
+  }
+  if (!ev->failed)
+    g_main_loop_run (ev->loop);
+  gdouble seconds = (g_get_monotonic_time () - t0) / 1e6;
+  gst_bus_remove_watch (bus);
+  gst_object_unref (bus);
+  return seconds;
+}
+
+/* Prints the speed and returns the exit status: 0 when frames were tracked
+ * and every row was written. */
+static int
+report (eval * ev, const gchar * output, gdouble seconds, gboolean quiet)
+{
+  GstStructure *stats = NULL;
+  g_object_get (ev->tracker, "stats", &stats, NULL);
+  gst_element_set_state (ev->pipeline, GST_STATE_NULL);
+  if (fclose (ev->out) != 0)
+    ev->write_failed = TRUE;
+  ev->out = NULL;
+
+  guint64 frames = 0, busy = 0, klt = 0, filter = 0;
+  if (stats != NULL) {
+    gst_structure_get_uint64 (stats, "frames", &frames);
+    gst_structure_get_uint64 (stats, "process-time", &busy);
+    gst_structure_get_uint64 (stats, "klt-time", &klt);
+    gst_structure_get_uint64 (stats, "filter-time", &filter);
+    gst_structure_free (stats);
+  }
+  if (ev->failed)
+    return 1;
+  if (ev->write_failed) {
+    fprintf (stderr, "cornertrack-eval: could not write %s\n", output);
+    return 1;
+  }
+  if (!quiet)
+    printf ("frames %" G_GUINT64_FORMAT ", seconds %.2f, pipeline %.1f fps, "
+        "element %.1f fps (KLT %.2f ms, filter %.2f ms a frame), %d rows in "
+        "%s\n", frames, seconds, frames / seconds,
+        busy > 0 ? frames / (busy / 1e9) : 0.0,
+        frames ? klt / 1e6 / frames : 0.0,
+        frames ? filter / 1e6 / frames : 0.0, ev->written, output);
+  if (frames == 0) {
+    fprintf (stderr, "cornertrack-eval: no frame was tracked\n");
+    return 1;
+  }
+  return 0;
 }
 
 int
@@ -280,104 +545,30 @@ main (int argc, char **argv)
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
     goto out;
   }
-  gchar *src = source_description (input, from, &err);
-  if (src == NULL) {
+  if (!build_pipeline (&ev, input, from, video, &err)) {
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
-    goto out;
-  }
-  /* An image sequence starts at --from already. */
-  if (strchr (input, '%') != NULL) {
-    ev.frame = from - 1;
-    ev.from = from;
-  }
-  gchar *sink = video != NULL
-      ? g_strdup_printf ("cornertrackoverlay ! videoconvert ! "
-      "avenc_msmpeg4 pass=quant quantizer=3 ! avimux ! filesink "
-      "location=\"%s\"", video)
-      : g_strdup ("fakesink sync=false");
-  gchar *desc = g_strdup_printf ("%s ! videoconvert ! cornertrack name=ct ! "
-      "%s", src, sink);
-  g_free (src);
-  g_free (sink);
-  ev.pipeline = gst_parse_launch (desc, &err);
-  g_free (desc);
-  /* A missing element still gives a partial pipeline, with an error. */
-  if (ev.pipeline == NULL || err != NULL) {
-    fprintf (stderr, "cornertrack-eval: %s%s\n", err ? err->message : "",
-        err && g_error_matches (err, GST_PARSE_ERROR,
-            GST_PARSE_ERROR_NO_SUCH_ELEMENT)
-        ? " (is the cornertrack plugin on GST_PLUGIN_PATH?)" : "");
     rc = 1;
     goto out;
   }
-  ev.tracker = gst_bin_get_by_name (GST_BIN (ev.pipeline), "ct");
-  for (int i = 0; props != NULL && props[i] != NULL; i++) {
-    gchar **kv = g_strsplit (props[i], "=", 2);
-    gboolean ok = kv[1] != NULL && set_property (ev.tracker, kv[0], kv[1]);
-    g_strfreev (kv);
-    if (!ok) {
-      fprintf (stderr, "cornertrack-eval: --prop %s: no such cornertrack "
-          "property, no value, or a value outside its range\n", props[i]);
-      goto out;
-    }
-  }
+  /* An image sequence starts at --from already. */
+  if (!g_file_test (input, G_FILE_TEST_IS_REGULAR))
+    ev.frame = from - 1;
+  if (!set_properties (ev.tracker, props))
+    goto out;
   ev.out = fopen (output, "w");
   if (ev.out == NULL) {
     fprintf (stderr, "cornertrack-eval: cannot write %s\n", output);
     rc = 1;
     goto out;
   }
-  ev.ids = g_hash_table_new (NULL, NULL);
-  ev.loop = g_main_loop_new (NULL, FALSE);
-  GstPad *sinkpad = gst_element_get_static_pad (ev.tracker, "sink");
-  GstPad *srcpad = gst_element_get_static_pad (ev.tracker, "src");
-  gst_pad_add_probe (sinkpad, GST_PAD_PROBE_TYPE_BUFFER, on_sink_buffer, &ev,
-      NULL);
-  gst_pad_add_probe (srcpad, GST_PAD_PROBE_TYPE_BUFFER, on_src_buffer, &ev,
-      NULL);
-  gst_object_unref (sinkpad);
-  gst_object_unref (srcpad);
-  GstBus *bus = gst_element_get_bus (ev.pipeline);
-  gst_bus_add_watch (bus, on_message, &ev);
-
-  gint64 t0 = g_get_monotonic_time ();
-  if (gst_element_set_state (ev.pipeline, GST_STATE_PLAYING)
-      == GST_STATE_CHANGE_FAILURE && !ev.failed)
-    fail (&ev, "the pipeline would not start");
-  if (!ev.failed)
-    g_main_loop_run (ev.loop);
-  gdouble seconds = (g_get_monotonic_time () - t0) / 1e6;
-
-  GstStructure *stats = NULL;
-  g_object_get (ev.tracker, "stats", &stats, NULL);
-  gst_element_set_state (ev.pipeline, GST_STATE_NULL);
-  fclose (ev.out);
-
-  guint64 frames = 0, busy = 0, klt = 0, filter = 0;
-  if (stats != NULL) {
-    gst_structure_get_uint64 (stats, "frames", &frames);
-    gst_structure_get_uint64 (stats, "process-time", &busy);
-    gst_structure_get_uint64 (stats, "klt-time", &klt);
-    gst_structure_get_uint64 (stats, "filter-time", &filter);
-    gst_structure_free (stats);
-  }
-  if (!quiet && !ev.failed) {
-    printf ("frames %" G_GUINT64_FORMAT ", seconds %.2f, pipeline %.1f fps, "
-        "element %.1f fps (KLT %.2f ms, filter %.2f ms a frame), %d rows in "
-        "%s\n", frames, seconds, frames / seconds,
-        busy > 0 ? frames / (busy / 1e9) : 0.0,
-        frames ? klt / 1e6 / frames : 0.0,
-        frames ? filter / 1e6 / frames : 0.0, ev.written, output);
-  }
-  rc = ev.failed ? 1 : 0;
-  if (!ev.failed && frames == 0) {
-    fprintf (stderr, "cornertrack-eval: no frame was tracked\n");
-    rc = 1;
-  }
-  gst_bus_remove_watch (bus);
-  gst_object_unref (bus);
+  gdouble seconds = run_pipeline (&ev);
+  rc = report (&ev, output, seconds, quiet);
 
 out:
+  if (ev.out != NULL)
+    fclose (ev.out);
+  if (ev.pipeline != NULL)
+    gst_element_set_state (ev.pipeline, GST_STATE_NULL);
   if (ev.tracker != NULL)
     gst_object_unref (ev.tracker);
   if (ev.pipeline != NULL)

@@ -79,6 +79,13 @@ ct_eval_read_init (const char *path, int from, int to, GError ** error)
       goto fail;
     }
     ct_eval_init row;
+    int box_at = otb ? 0 : 2;
+    for (int k = box_at; k < box_at + 4; k++)
+      if (!(fabs (v[k]) <= CT_BOX_LIMIT)) {
+        g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_INVAL,
+            "%s:%d: box value %g is beyond +-2^24 px", path, i + 1, v[k]);
+        goto fail;
+      }
     if (otb) {
       /* Line k is frame k; only the first counts, at frame max (1, from). */
       if (otb_line++ > 0)
@@ -90,10 +97,12 @@ ct_eval_read_init (const char *path, int from, int to, GError ** error)
       row.box.w = (float) v[2];
       row.box.h = (float) v[3];
     } else {
-      if (v[0] < 1 || v[1] < 0 || v[0] != floor (v[0]) || v[1] != floor (v[1])) {
+      /* Checked before the casts: a value past the type is no frame. */
+      if (!(v[0] >= 1 && v[0] <= G_MAXINT && v[1] >= 0 && v[1] <= G_MAXUINT32)
+          || v[0] != floor (v[0]) || v[1] != floor (v[1])) {
         g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_INVAL,
-            "%s:%d: frame and id must be whole numbers, frame from 1",
-            path, i + 1);
+            "%s:%d: frame and id must be whole numbers, frame in 1..%d and "
+            "id in 0..%u", path, i + 1, G_MAXINT, G_MAXUINT32);
         goto fail;
       }
       row.frame = (int) v[0];

@@ -4,7 +4,7 @@
 
 #include <glib.h>
 
-#include "ct-image.h"
+#include "ct-box.h"
 
 typedef struct
 {

@@ -52,9 +52,11 @@ ct_klt_params_validate (const ct_klt_params *p, ct_error *err)
 {
   if (p == NULL)
     return ct_error_set (err, CT_ERR_INVALID, "klt: params is NULL");
-  if (p->max_features < 1 || p->max_features > 100000)
+  if (p->max_features < CT_KLT_MAX_FEATURES_MIN
+      || p->max_features > CT_KLT_MAX_FEATURES_MAX)
     return ct_error_set (err, CT_ERR_INVALID,
-        "klt: max_features %d not in 1..100000", p->max_features);
+        "klt: max_features %d not in %d..%d", p->max_features,
+        CT_KLT_MAX_FEATURES_MIN, CT_KLT_MAX_FEATURES_MAX);
   if (!(p->quality_level > 0.0 && p->quality_level < 1.0))
     return ct_error_set (err, CT_ERR_INVALID,
         "klt: quality_level %g not in (0, 1)", p->quality_level);

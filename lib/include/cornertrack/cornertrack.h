@@ -2,6 +2,7 @@
 #ifndef CORNERTRACK_H
 #define CORNERTRACK_H
 
+#include "ct-box.h"
 #include "ct-error.h"
 #include "ct-image.h"
 #include "ct-params.h"

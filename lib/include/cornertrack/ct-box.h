@@ -24,7 +24,8 @@ typedef struct {
   int x, y, w, h;
 } ct_rect;
 
-/* True when every field is finite, within CT_BOX_LIMIT, and w, h > 0. */
+/* True when x and y lie within CT_BOX_LIMIT and w, h within [1,
+ * CT_BOX_LIMIT]: a box under a pixel has nothing to track or publish. */
 bool ct_box_valid (const ct_box *b);
 
 /* Intersection over union; 0 when the union is empty. */

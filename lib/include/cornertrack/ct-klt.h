@@ -15,8 +15,12 @@
 extern "C" {
 #endif
 
+#define CT_KLT_MAX_FEATURES_MIN 1
+#define CT_KLT_MAX_FEATURES_MAX 100000
+
 typedef struct {
-  int max_features;       /* features kept at most, 1..100000; default 500 */
+  int max_features;       /* features kept at most, CT_KLT_MAX_FEATURES_MIN
+                           * ..CT_KLT_MAX_FEATURES_MAX; default 500 */
   double quality_level;   /* Shi-Tomasi: fraction of the strongest corner's
                            * eigenvalue a new corner needs, (0, 1); 0.01 */
   double min_distance;    /* px between features, >= 0; default 5 */

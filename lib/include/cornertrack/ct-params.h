@@ -7,6 +7,8 @@
 #ifndef CT_PARAMS_H
 #define CT_PARAMS_H
 
+#include <stddef.h>
+
 #include "ct-error.h"
 #include "ct-klt.h"
 
@@ -144,6 +146,32 @@ void ct_params_init (ct_params *p);
 
 /* Checks every field, the KLT ones included; names the first bad one. */
 ct_status ct_params_validate (const ct_params *p, ct_error *err);
+
+/* The range of a field, as ct_params_validate checks it: the one place the
+ * ranges are kept, so that bindings (the GStreamer element's property
+ * specs) offer exactly what the library takes. */
+typedef enum {
+  CT_PARAM_INT,   /* int, or an enum stored as int */
+  CT_PARAM_DOUBLE
+} ct_param_type;
+
+typedef struct {
+  const char *name;    /* the field's C name, e.g. "sigma", "klt.max_features" */
+  size_t offset;       /* of the field within ct_params */
+  ct_param_type type;
+  double min, max;     /* inclusive */
+} ct_param_range;
+
+/* Every checked field's range, in a static table of *n entries (the KLT
+ * fields besides max_features keep their checks in ct_klt_params_validate). */
+const ct_param_range *ct_params_ranges (int *n);
+
+/* The range of the field called name, or NULL. */
+const ct_param_range *ct_params_find_range (const char *name);
+
+/* Reads or writes the field r describes, as a double. */
+double ct_params_get (const ct_params *p, const ct_param_range *r);
+void ct_params_set (ct_params *p, const ct_param_range *r, double value);
 
 #ifdef __cplusplus
 }

@@ -7,8 +7,10 @@
 #ifndef CT_TRACKER_H
 #define CT_TRACKER_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
+#include "ct-box.h"
 #include "ct-error.h"
 #include "ct-image.h"
 #include "ct-params.h"
@@ -68,13 +70,15 @@ void ct_tracker_free (ct_tracker *t);
 
 /* Adds a target that starts at the next processed frame. requested_id 0 picks
  * the next free id; any other must not be in use. Ids are never reused, even
- * after removal or reset. The box must have a positive area; it is clipped to
- * the next frame. *out_id may be NULL. */
+ * after removal or reset. The box must pass ct_box_valid() (1x1 px at least,
+ * within CT_BOX_LIMIT); it is clipped to the next frame. *out_id may be
+ * NULL. */
 ct_status ct_tracker_add_target (ct_tracker *t, const ct_box *box,
     uint32_t requested_id, uint32_t *out_id, ct_error *err);
 
 /* Removes a target at once; CT_ERR_NOT_FOUND when there is none with id. */
-ct_status ct_tracker_remove_target (ct_tracker *t, uint32_t id);
+ct_status ct_tracker_remove_target (ct_tracker *t, uint32_t id,
+    ct_error *err);
 
 /* Removes every target and forgets the previous frame; ids continue. */
 void ct_tracker_reset (ct_tracker *t);
@@ -90,8 +94,8 @@ ct_status ct_tracker_rescale (ct_tracker *t, double sx, double sy,
     ct_error *err);
 
 /* Runs one frame. colour and gray are borrowed for the call; gray is the
- * luma of colour, same width and height (for I420 and NV12 it can be the Y
- * plane itself; ct_frame_to_gray() makes one for packed formats). */
+ * luma of colour, same width and height (ct_frame_gray_view() gives it for
+ * formats that carry one; ct_frame_to_gray() makes one for the others). */
 ct_status ct_tracker_process (ct_tracker *t, const ct_frame *colour,
     const ct_gray_view *gray, ct_error *err);
 
@@ -109,10 +113,19 @@ int ct_tracker_n_targets (const ct_tracker *t);
 ct_timing ct_tracker_get_timing (const ct_tracker *t);
 
 /* Writes the BT.601 limited-range luma of a packed RGB-family frame into dst
- * (width x height, dst_stride bytes a row); for I420 and NV12 copies the Y
+ * (width x height, dst_stride bytes a row); for I420, NV12 and GRAY8 copies the
  * plane. Matches the Y that a YUV conversion of the same frame carries. */
 ct_status ct_frame_to_gray (const ct_frame *frame, uint8_t *dst,
     int dst_stride, ct_error *err);
+
+/* The frame's own luma plane, when its format has one (I420, NV12, GRAY8):
+ * borrowed like the frame. False for packed formats, which need
+ * ct_frame_to_gray. */
+bool ct_frame_gray_view (const ct_frame *frame, ct_gray_view *out);
+
+/* BT.601 limited-range Y, Cb, Cr of an RGB triple (each 0..255), the luma
+ * ct_frame_to_gray writes. */
+void ct_rgb_to_yuv (int r, int g, int b, uint8_t yuv[3]);
 
 /* Checks a frame view: known format, size, planes, strides. */
 ct_status ct_frame_validate (const ct_frame *frame, ct_error *err);

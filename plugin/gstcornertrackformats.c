@@ -1,0 +1,35 @@
+/* GStreamer's video formats as the library's frame views. */
+#include "gstcornertrackformats.h"
+
+gboolean
+gst_corner_track_format (GstVideoFormat f, ct_format * out)
+{
+  switch (f) {
+    case GST_VIDEO_FORMAT_RGB: *out = CT_FORMAT_RGB; return TRUE;
+    case GST_VIDEO_FORMAT_BGR: *out = CT_FORMAT_BGR; return TRUE;
+    case GST_VIDEO_FORMAT_RGBx: *out = CT_FORMAT_RGBX; return TRUE;
+    case GST_VIDEO_FORMAT_BGRx: *out = CT_FORMAT_BGRX; return TRUE;
+    case GST_VIDEO_FORMAT_xRGB: *out = CT_FORMAT_XRGB; return TRUE;
+    case GST_VIDEO_FORMAT_xBGR: *out = CT_FORMAT_XBGR; return TRUE;
+    case GST_VIDEO_FORMAT_RGBA: *out = CT_FORMAT_RGBA; return TRUE;
+    case GST_VIDEO_FORMAT_BGRA: *out = CT_FORMAT_BGRA; return TRUE;
+    case GST_VIDEO_FORMAT_ARGB: *out = CT_FORMAT_ARGB; return TRUE;
+    case GST_VIDEO_FORMAT_ABGR: *out = CT_FORMAT_ABGR; return TRUE;
+    case GST_VIDEO_FORMAT_I420: *out = CT_FORMAT_I420; return TRUE;
+    case GST_VIDEO_FORMAT_NV12: *out = CT_FORMAT_NV12; return TRUE;
+    case GST_VIDEO_FORMAT_GRAY8: *out = CT_FORMAT_GRAY8; return TRUE;
+    default: return FALSE;
+  }
+}
+
+ct_frame
+gst_corner_track_frame_view (const GstVideoFrame * vf, ct_format format)
+{
+  ct_frame f = { format, GST_VIDEO_FRAME_WIDTH (vf),
+    GST_VIDEO_FRAME_HEIGHT (vf), { NULL, NULL, NULL }, { 0, 0, 0 } };
+  for (guint i = 0; i < GST_VIDEO_FRAME_N_PLANES (vf) && i < 3; i++) {
+    f.planes[i] = GST_VIDEO_FRAME_PLANE_DATA (vf, i);
+    f.strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE (vf, i);
+  }
+  return f;
+}

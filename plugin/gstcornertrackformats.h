@@ -1,0 +1,29 @@
+/* The raw video both cornertrack elements take, and its mapping onto the
+ * library's frame views. */
+#ifndef GST_CORNER_TRACK_FORMATS_H
+#define GST_CORNER_TRACK_FORMATS_H
+
+#include <gst/video/video.h>
+
+#include "ct-image.h"
+
+G_BEGIN_DECLS
+
+/* Sizes within the library's limits (ct_frame_validate), so that caps the
+ * tracker cannot take are refused at negotiation. */
+#define GST_CORNER_TRACK_CAPS \
+    "video/x-raw, format = (string) { RGB, BGR, RGBx, BGRx, xRGB, xBGR, " \
+    "RGBA, BGRA, ARGB, ABGR, I420, NV12, GRAY8 }, " \
+    "width = (int) [ 8, 32768 ], height = (int) [ 8, 32768 ], " \
+    "framerate = (fraction) [ 0, MAX ]"
+
+/* The library's format for a GStreamer one; FALSE for one it lacks. */
+gboolean gst_corner_track_format (GstVideoFormat format, ct_format * out);
+
+/* A borrowed view of a mapped frame's planes. */
+ct_frame gst_corner_track_frame_view (const GstVideoFrame * frame,
+    ct_format format);
+
+G_END_DECLS
+
+#endif
