@@ -14,6 +14,13 @@ add_project_arguments(cc.get_supported_arguments(['-Wshadow', '-Wstrict-prototyp
     '-Wmissing-prototypes', '-Wno-unused-parameter']), language : 'c')
 add_project_arguments('-D_GNU_SOURCE', language : 'c')
 
+# With UBSan, also the float-to-int casts it leaves out by default: a box
+# far outside the frame once overflowed one.
+if get_option('b_sanitize').contains('undefined')
+  add_project_arguments('-fsanitize=float-cast-overflow', language : ['c', 'cpp'])
+  add_project_link_arguments('-fsanitize=float-cast-overflow', language : ['c', 'cpp'])
+endif
+
 libm = cc.find_library('m', required : false)
 glib_dep = dependency('glib-2.0', version : '>= 2.74')
 gst_req = '>= 1.22'

@@ -1,3 +1,4 @@
+/* Status names and the one way the core fills a ct_error. */
 #include "ct-error-private.h"
 
 #include <stdarg.h>

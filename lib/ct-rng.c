@@ -1,3 +1,5 @@
+/* xoshiro256** with splitmix64 seeding, and the uniform, bounded and
+ * Gaussian draws the tracker makes from it. */
 #include "ct-rng.h"
 
 #include <math.h>

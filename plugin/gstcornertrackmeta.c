@@ -1,3 +1,5 @@
+/* The track meta on buffers and the per-frame element message: the
+ * element's whole output, built from the tracker's tracks. */
 #include "gstcornertrackmeta.h"
 
 #include <math.h>

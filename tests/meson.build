@@ -33,6 +33,10 @@ bench_tracker = executable('bench-tracker', 'bench-tracker.c',
   dependencies : [scene_dep, libm])
 benchmark('tracker', bench_tracker, timeout : 1800)
 
+bench_soak = executable('bench-soak', 'bench-soak.c',
+  dependencies : [scene_dep, libm])
+benchmark('soak', bench_soak, timeout : 3600)
+
 bench_klt = executable('bench-klt', 'bench-klt.cpp',
   dependencies : [scene_dep, opencv_dep])
 benchmark('klt', bench_klt, timeout : 1800)
@@ -44,6 +48,15 @@ if build_plugin and gstcheck_dep.found()
       dependencies : [scene_dep, gstcheck_dep, gstvideo_dep, libm]),
     env : plugin_test_env, suite : 'plugin', depends : gstcornertrack,
     timeout : 300)
+  test('element-input', executable('test-element-input',
+      'test-element-input.c',
+      dependencies : [scene_dep, gstcheck_dep, gstvideo_dep, libm]),
+    env : plugin_test_env, suite : 'plugin', depends : gstcornertrack,
+    timeout : 300)
+endif
+
+if build_plugin
+  subdir('fuzz')
 endif
 
 bench_params = executable('bench-params', 'bench-params.c',

@@ -568,7 +568,8 @@ GST_START_TEST (test_overlay_draws)
       "draw-corners=false trail-length=0", t);
   g_free (t);
   static const GstVideoFormat formats[] = { GST_VIDEO_FORMAT_RGB,
-    GST_VIDEO_FORMAT_BGRx, GST_VIDEO_FORMAT_I420, GST_VIDEO_FORMAT_NV12
+    GST_VIDEO_FORMAT_BGRx, GST_VIDEO_FORMAT_I420, GST_VIDEO_FORMAT_NV12,
+    GST_VIDEO_FORMAT_GRAY8
   };
   for (guint k = 0; k < G_N_ELEMENTS (formats); k++) {
     GstHarness *h = gst_harness_new_parse (launch);

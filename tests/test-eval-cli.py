@@ -94,9 +94,61 @@ cases = [
     ("bad frame range", ["--input", clip, "--init", mot, "--output", out,
                          "--from", "5", "--to", "2"], "range"),
 ]
+# Issue 10's reproducers: a path is never a format or a pipeline fragment,
+# and every id, frame and write is checked.
+pct = os.path.join(work, "clip 100%.avi")
+quote = os.path.join(work, 'vid"éo ! fakesink.avi')
+for link in (pct, quote):
+    if not os.path.exists(link):
+        os.symlink(os.path.abspath(clip), link)
+cases += [
+    ("%s in a pattern", ["--input", os.path.join(work, "x%s.jpg"), "--init",
+                         mot, "--output", out], "image pattern"),
+    ("%n in a pattern", ["--input", os.path.join(work, "x%n.jpg"), "--init",
+                         mot, "--output", out], "image pattern"),
+    ("huge width in a pattern", ["--input",
+                                 os.path.join(work, "x%999999999d.jpg"),
+                                 "--init", mot, "--output", out],
+     "image pattern"),
+    ("pattern with no image", ["--input", os.path.join(work, "x%04d.jpg"),
+                               "--init", mot, "--output", out], "no image"),
+    ("frame past int", ["--input", clip, "--init",
+                        write("f.txt", "1e20,1,10,10,20,20\n"), "--output",
+                        out], "frame in 1.."),
+    ("id past 32 bits", ["--input", clip, "--init",
+                         write("i.txt", "1,4294967297,10,10,20,20\n"),
+                         "--output", out], "id in 0.."),
+    ("box past 2^24", ["--input", clip, "--init",
+                       write("b.txt", "1,1,3e9,10,20,20\n"), "--output",
+                       out], "2^24"),
+    ("output that cannot be written", ["--input", clip, "--init", mot,
+                                       "--output", "/dev/full", "--to", "3"],
+     "could not write"),
+    ("video in a missing folder", ["--input", clip, "--init", mot, "--output",
+                                   out, "--to", "3", "--video",
+                                   os.path.join(work, "no", "dir", "v.avi")],
+     "for writing"),
+    ("targets property that does not parse", ["--input", clip, "--init", mot,
+                                              "--output", out, "--to", "3",
+                                              "--prop", "targets=1,2,3"],
+     "expected x,y,w,h"),
+]
 for what, args, text_expected in cases:
     rc, text = run(*args)
     expect(what, rc, text, lambda c: c > 0, text_expected)
+
+for what, path in (("a video named with %", pct),
+                   ("a path with UTF-8, a quote and '!'", quote)):
+    rc, text = run("--input", path, "--init", mot, "--output", out, "--to",
+                   "3")
+    expect(what, rc, text, lambda c: c == 0, "frames 3")
+
+zero = write("zero-id.txt", "1,0,499,158,31,75,1,-1,-1,-1\n")
+rc, text = run("--input", clip, "--init", zero, "--output", out, "--to", "3")
+expect("id 0 is written", rc, text, lambda c: c == 0, "frames 3")
+if not any(line.split(",")[1] == "0" for line in open(out)):
+    failures.append("id 0 rows")
+    print("FAIL: no row for id 0")
 
 # Without the plugin: a message that says where to look.
 bare = dict(os.environ, GST_PLUGIN_PATH_1_0=work, GST_PLUGIN_PATH=work,

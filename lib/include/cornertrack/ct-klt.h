@@ -2,7 +2,10 @@
  *
  * The only part of cornertrack that sees OpenCV; this header is plain C.
  * One context follows one video stream: it keeps the previous frame's pyramid
- * and features, so each ct_klt_process() call tracks from the frame before. */
+ * and features, so each ct_klt_process() call tracks from the frame before.
+ *
+ * Threads: a context is not thread-safe; calls on one context must not
+ * overlap. Distinct contexts are independent. */
 #ifndef CT_KLT_H
 #define CT_KLT_H
 

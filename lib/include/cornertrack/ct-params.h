@@ -37,10 +37,8 @@ typedef struct {
   int n_particles;
   /* Shape weight of eq. 10; beta = 1 - alpha weighs colour. The paper leaves
    * it open; 0.2, because the shape cue counts any observed corner, the
-   * occluder's too: on the synthetic crossing the object behind keeps about
-   * 2 px mean error at 0.2 and 1.3-3.3 px at 0.5 (bench-params,
-   * docs/parameters.md).
-   * [0, 1]. */
+   * occluder's too, and so pulls an occluded target towards its occluder
+   * (measured in docs/parameters.md). [0, 1]. */
   double alpha;
   /* Standard deviation sigma_k(i) of the proposal of eq. 5, px. Open in the
    * paper; 1.0 px is about a KLT window's localisation error. (0, 50]. */
@@ -67,18 +65,17 @@ typedef struct {
    * covered window. (0, 100]. */
   double reassoc_motion;
   /* The motion tolerance above grows with the target's speed: it is at least
-   * this fraction of the target's median motion. Limbs move unlike the torso
-   * by a third of a walker's speed (measured on PETS 2009: 0.5 to 2.4 px a
-   * frame against a median of 8); a rigid slow object keeps reassoc_motion.
-   * [0, 1]; 0.35. */
+   * this fraction of the target's median motion, as limbs move unlike the
+   * torso by about a third of a walker's speed (docs/parameters.md); a rigid
+   * slow object keeps reassoc_motion. [0, 1]; 0.35. */
   double motion_ratio;
   /* Not in the paper. 1: the target's motion is taken from the followed
    * corners that move unlike the background (the median motion of the
    * features in a ring of region_margin around the box), when there are two
    * or more and they are a quarter of the followed corners at least; static
    * background corners inside a loose box then fail the motion test above
-   * instead of holding the box still. 0: the median of all followed corners.
-   * Measured in docs/evaluation.md. */
+   * instead of holding the box still. 0: the median of all followed corners
+   * (docs/evaluation.md). */
   int figure_ground;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
@@ -90,10 +87,9 @@ typedef struct {
    * target has a window of zero size. [0, 100]. */
   double window_margin;
   /* 1 divides each weight by the proposal density q as eq. 1 writes; 0, the
-   * default, leaves it out. With 8 corners q spans several orders of
-   * magnitude across 160 particles and the division hands the weight to the
-   * most scattered particle: measured on the synthetic scenes it multiplies
-   * the centre error by 2 to 7 (docs/parameters.md, test-scenes). */
+   * default, leaves it out: with 8 corners q spans several orders of
+   * magnitude across 160 particles, and the division hands the weight to the
+   * most scattered particle (docs/parameters.md, test-scenes). */
   int proposal_correction;
   ct_estimate estimate;
 
@@ -107,15 +103,14 @@ typedef struct {
   ct_colour_search colour_search;
   /* A target whose corners are lost (lost_fraction) stays tracking while the
    * colour search matches its box at least this well (Bhattacharyya
-   * coefficient). [0, 1]; 0.6: from 0.5 to 0.7 the real sequences move
-   * within the spread of the seed, at 0.8 the blurred ball is declared lost
-   * (ball1 success AUC 0.62 against 0.78; docs/evaluation.md). */
+   * coefficient). [0, 1]; 0.6, inside the range where the real sequences
+   * do not depend on it (docs/evaluation.md). */
   double colour_hold;
   /* Fraction of the scale change measured on the corners (the median ratio
    * of pairwise distances, six pairs at least) applied to the box each
    * frame. 1 is the rectangle following its corners; on real video the
-   * measure drifts upwards (PETS walkers grew by 15% in 15 frames), so the
-   * default damps it. [0, 1]; 0.25. */
+   * measure drifts upwards (docs/parameters.md), so the default damps it.
+   * [0, 1]; 0.25. */
   double scale_gain;
   /* Two tracks whose boxes overlap by more than this IoU follow one object:
    * the one whose colour matches its own model less is lost, and dropped
@@ -141,7 +136,8 @@ typedef struct {
   ct_klt_params klt;
 } ct_params;
 
-/* Fills p with the defaults documented above. */
+/* Fills p with the defaults documented above. Params are plain values: the
+ * tracker copies them at creation, and these calls are thread-safe. */
 void ct_params_init (ct_params *p);
 
 /* Checks every field, the KLT ones included; names the first bad one. */

@@ -3,7 +3,17 @@
  * One tracker follows one video stream. Targets are added with a box; at the
  * next frame each gets n_corners corners chosen by zones of that box (sec.
  * 4.3), then every frame runs one KLT pass shared by all targets and one
- * particle filter per target (sec. 4.1-4.2). */
+ * particle filter per target (sec. 4.1-4.2).
+ *
+ * Ownership: the tracker owns everything it returns (tracks, corners,
+ * dropped ids), valid until the next call that changes it; frames and
+ * params are borrowed for the call only.
+ *
+ * Threads: a tracker is not thread-safe. Calls on one tracker, and draws
+ * from its rng, must not overlap; the caller serialises them (the
+ * GStreamer element holds a mutex). Distinct trackers with distinct rngs
+ * are independent and may run in parallel. Functions that take no tracker
+ * (ct_frame_*, ct_rgb_to_yuv, ct_box_*) are pure and thread-safe. */
 #ifndef CT_TRACKER_H
 #define CT_TRACKER_H
 
