@@ -29,24 +29,6 @@ gst_corner_track_mode_name (ct_corner_mode mode)
   return "unknown";
 }
 
-/* The box in whole pixels, clipped to the frame; FALSE when nothing is left. */
-static gboolean
-clip (const ct_box * b, int width, int height, guint * x, guint * y, guint * w,
-    guint * h)
-{
-  double x0 = fmax (floor (b->x + 0.5), 0.0);
-  double y0 = fmax (floor (b->y + 0.5), 0.0);
-  double x1 = fmin (floor (b->x + b->w + 0.5), width);
-  double y1 = fmin (floor (b->y + b->h + 0.5), height);
-  if (!(x1 > x0 && y1 > y0))
-    return FALSE;
-  *x = (guint) x0;
-  *y = (guint) y0;
-  *w = (guint) (x1 - x0);
-  *h = (guint) (y1 - y0);
-  return TRUE;
-}
-
 static void
 append_double (GValue * array, gdouble v)
 {
@@ -94,12 +76,12 @@ gst_corner_track_attach_meta (GstBuffer * buffer, const ct_track * tracks,
 {
   for (int k = 0; k < n_tracks; k++) {
     const ct_track *t = &tracks[k];
-    guint x, y, w, h;
-    if (!clip (&t->box, width, height, &x, &y, &w, &h))
+    ct_rect r;
+    if (!ct_box_to_rect (&t->box, width, height, &r))
       continue;
     GstVideoRegionOfInterestMeta *meta =
-        gst_buffer_add_video_region_of_interest_meta (buffer, roi_type, x, y,
-        w, h);
+        gst_buffer_add_video_region_of_interest_meta (buffer, roi_type, r.x,
+        r.y, r.w, r.h);
     if (meta == NULL)
       continue;
     /* id survives elements that copy the meta but drop its params. */
@@ -120,15 +102,15 @@ gst_corner_track_message_new (const ct_track * tracks, int n_tracks,
   g_value_init (&list, GST_TYPE_ARRAY);
   for (int k = 0; k < n_tracks; k++) {
     const ct_track *t = &tracks[k];
-    guint x, y, w, h;
-    if (!clip (&t->box, width, height, &x, &y, &w, &h))
+    ct_rect r;
+    if (!ct_box_to_rect (&t->box, width, height, &r))
       continue;
     GValue v = G_VALUE_INIT;
     g_value_init (&v, GST_TYPE_STRUCTURE);
     g_value_take_boxed (&v, gst_structure_new ("track",
             "id", G_TYPE_UINT, t->id,
-            "x", G_TYPE_UINT, x, "y", G_TYPE_UINT, y,
-            "w", G_TYPE_UINT, w, "h", G_TYPE_UINT, h,
+            "x", G_TYPE_UINT, (guint) r.x, "y", G_TYPE_UINT, (guint) r.y,
+            "w", G_TYPE_UINT, (guint) r.w, "h", G_TYPE_UINT, (guint) r.h,
             "state", G_TYPE_STRING, gst_corner_track_state_name (t->state),
             "confidence", G_TYPE_DOUBLE, (gdouble) t->confidence, NULL));
     gst_value_array_append_and_take_value (&list, &v);

@@ -5,6 +5,7 @@
 
 #include <gst/gst.h>
 
+#include "ct-box.h"
 #include "ct-tracker.h"
 
 G_BEGIN_DECLS

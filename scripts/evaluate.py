@@ -9,7 +9,6 @@ import argparse
 import json
 import os
 import re
-import subprocess
 import sys
 
 import numpy as np
@@ -17,23 +16,16 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ctpeers  # noqa: E402
 import ctscore  # noqa: E402
+import track_all  # noqa: E402
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), ".."))
 ALL_PEERS = ["KCF", "CSRT", "MedianFlow", "MIL", "MOSSE", "MeanShift"]
 
 
 def cornertrack(inp, init, out, last, props=()):
-    env = dict(os.environ)
-    env["GST_PLUGIN_PATH"] = os.path.join(ROOT, "build", "plugin")
-    cmd = [os.path.join(ROOT, "build", "tools", "cornertrack-eval"),
-           "--input", inp, "--init", init, "--output", out, "--to",
-           str(last)]
-    for p in props:
-        cmd += ["--prop", p]
-    r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise RuntimeError(f"cornertrack-eval failed: {r.stderr}")
-    m = re.search(r"pipeline ([0-9.]+) fps, element ([0-9.]+) fps", r.stdout)
+    """The element's and the pipeline's frames per second on one input."""
+    stdout = track_all.run(inp, init, out, last, props)
+    m = re.search(r"pipeline ([0-9.]+) fps, element ([0-9.]+) fps", stdout)
     return float(m.group(2)), float(m.group(1))
 
 
@@ -114,6 +106,7 @@ NAMES = {
     "otb_crossing": "OTB Crossing (360x240, 120 frames)",
     "vot_bag": "VOT bag (480x360, 196 frames)",
     "vot2015_ball1": "VOT 2015 ball1 (1280x720, 105 frames)",
+    "pets09_s2l1": "PETS 2009 S2.L1, frames 1-400 (768x576, 10 people)",
 }
 
 
@@ -123,7 +116,7 @@ def tables(report):
     for seq in ctscore.SINGLE:
         r = report[seq]
         ours = r["cornertrack"]["fps"]
-        out += [f"### {NAMES[seq]}", "",
+        out += [f"### {NAMES.get(seq, seq)}", "",
                 f"![success and precision](eval/{seq}.png)", "",
                 "| tracker | success AUC | precision @20 px | mean centre "
                 "error px | fps (tracker alone) | cornertrack fps / its fps |",
@@ -138,7 +131,7 @@ def tables(report):
     for seq in ctscore.MULTI:
         r = report[seq]
         ours = r["cornertrack"]["fps"]
-        out += ["### PETS 2009 S2.L1, frames 1-400 (768x576, 10 people)", "",
+        out += [f"### {NAMES.get(seq, seq)}", "",
                 "| tracker | MOTA | IDF1 | ID switches | mostly tracked | "
                 "mostly lost | fps (tracker alone) | cornertrack fps / its "
                 "fps |", "|---|---|---|---|---|---|---|---|"]
@@ -150,7 +143,7 @@ def tables(report):
                        f"{ours / v['fps']:.2f} |")
         c = r["cornertrack"]
         out += ["", f"cornertrack's whole pipeline (decode, convert, track) "
-                f"ran at {c['pipeline_fps']:.1f} fps on PETS, the element "
+                f"ran at {c['pipeline_fps']:.1f} fps on {seq}, the element "
                 f"alone at {c['fps']:.1f} fps.", ""]
     return "\n".join(out)
 

@@ -93,15 +93,6 @@ meta_box (const GstVideoRegionOfInterestMeta * roi)
   return b;
 }
 
-static ct_box
-clipped (ct_box b, int width, int height)
-{
-  float x0 = fmaxf (b.x, 0), y0 = fmaxf (b.y, 0);
-  float x1 = fminf (b.x + b.w, width), y1 = fminf (b.y + b.h, height);
-  ct_box c = { x0, y0, x1 - x0, y1 - y0 };
-  return c;
-}
-
 /* The cornertrack element itself: gst_harness_new_parse wraps it in a bin. */
 static GstElement *
 tracker_of (GstHarness * h)
@@ -161,7 +152,7 @@ GST_START_TEST (test_meta_on_every_buffer)
     gint oid_id;
     fail_unless (oid != NULL && gst_structure_get_int (oid, "id", &oid_id));
     fail_unless_equals_int (oid_id, 1);
-    float iou = box_iou (meta_box (roi), clipped (scene_truth (s, 0, f), W,
+    float iou = box_iou (meta_box (roi), ct_box_clip (scene_truth (s, 0, f), W,
             H));
     worst = fminf (worst, iou);
     /* Pixels pass untouched. */
