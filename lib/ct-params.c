@@ -3,6 +3,7 @@
  * element's property specs both read. */
 #include "ct-params.h"
 
+#include <limits.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -105,8 +106,11 @@ void
 ct_params_set (ct_params *p, const ct_param_range *r, double value)
 {
   char *field = (char *) p + r->offset;
+  /* Clamped to int before the cast, NaN to INT_MIN: a value out of the
+   * field's range stays out of it, for ct_params_validate to name. */
   if (r->type == CT_PARAM_INT)
-    *(int *) field = (int) value;
+    *(int *) field = value >= INT_MAX ? INT_MAX
+        : value > INT_MIN ? (int) value : INT_MIN;
   else
     *(double *) field = value;
 }

@@ -127,8 +127,8 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
     return ct_error_set (err, CT_ERR_INVALID, "add: NULL tracker or box");
   if (!ct_box_valid (box))
     return ct_error_set (err, CT_ERR_INVALID,
-        "add: box %gx%g at (%g, %g) is not at least 1x1 px within +-%g px",
-        box->w, box->h, box->x, box->y, (double) CT_BOX_LIMIT);
+        "add: box %gx%g at (%g, %g) is not at least 1x1 px within +-2^24 px",
+        box->w, box->h, box->x, box->y);
   if (requested_id != 0 && find_target (t, requested_id) != NULL)
     return ct_error_set (err, CT_ERR_INVALID, "add: id %u is in use",
         requested_id);

@@ -225,10 +225,13 @@ report_refusals (GstCornerTrack * self)
 }
 
 static void
-frame_size_text (GstCornerTrack * self, gchar * text, gsize size)
+refuse_outside_locked (GstCornerTrack * self, const ct_box * b,
+    const gchar * from)
 {
-  g_snprintf (text, size, "lies outside the %dx%d frame", self->width,
+  gchar why[64];
+  g_snprintf (why, sizeof why, "lies outside the %dx%d frame", self->width,
       self->height);
+  refuse_locked (self, b, from, why);
 }
 
 /* Adds a box for the tracker under self->lock; 0, and a refusal, when it
@@ -238,9 +241,7 @@ static guint
 add_box_locked (GstCornerTrack * self, const ct_box * b, const gchar * from)
 {
   if (self->width > 0 && !ct_box_in_frame (b, self->width, self->height)) {
-    gchar why[64];
-    frame_size_text (self, why, sizeof why);
-    refuse_locked (self, b, from, why);
+    refuse_outside_locked (self, b, from);
     return 0;
   }
   ct_error err;
@@ -260,17 +261,13 @@ static guint
 gst_corner_track_add_target (GstCornerTrack * self, gdouble x, gdouble y,
     gdouble w, gdouble h)
 {
-  /* Checked in double: a value a float cannot hold must not become inf. */
+  /* A value past a float's range becomes infinite, which the library's
+   * ct_box_valid refuses like any box beyond CT_BOX_LIMIT. */
   ct_box b = { (float) x, (float) y, (float) w, (float) h };
-  gboolean representable = fabs (x) <= CT_BOX_LIMIT && fabs (y) <= CT_BOX_LIMIT
-      && w >= 1.0 && h >= 1.0 && w <= CT_BOX_LIMIT && h <= CT_BOX_LIMIT;
   guint id = 0;
   g_mutex_lock (&self->lock);
   if (self->tracker == NULL)
     refuse_locked (self, &b, "add-target", "the element has not started");
-  else if (!representable)
-    refuse_locked (self, &b, "add-target",
-        "not at least 1x1 px within +-2^24 px");
   else
     id = add_box_locked (self, &b, "add-target");
   g_mutex_unlock (&self->lock);
@@ -367,9 +364,7 @@ drop_boxes_outside_locked (GstCornerTrack * self)
       i++;
       continue;
     }
-    gchar why[64];
-    frame_size_text (self, why, sizeof why);
-    refuse_locked (self, &p->box, "add-target", why);
+    refuse_outside_locked (self, &p->box, "add-target");
     ct_tracker_remove_target (self->tracker, p->id, NULL);
     g_array_remove_index (self->pending, i);
   }

@@ -15,9 +15,7 @@ parse_number (const gchar ** p, gfloat * out)
     (*p)++;
   errno = 0;
   gdouble v = g_ascii_strtod (*p, &end);
-  /* Beyond CT_BOX_LIMIT a float no longer counts pixels (and past FLT_MAX
-   * it is infinite). */
-  if (end == *p || errno != 0 || !(fabs (v) <= CT_BOX_LIMIT))
+  if (end == *p || errno != 0 || !isfinite (v))
     return FALSE;
   *out = (gfloat) v;
   *p = end;
@@ -49,17 +47,22 @@ gst_corner_track_parse_boxes (const gchar * text, GError ** error)
         ok = *p++ == ',';
     }
     ok = ok && *p == '\0';
-    if (!ok || v[2] < 1 || v[3] < 1) {
+    /* A value past a float's range became infinite: not a valid box. */
+    ct_box b = { 0, 0, 0, 0 };
+    if (ok) {
+      ct_box parsed = { v[0], v[1], v[2], v[3] };
+      b = parsed;
+    }
+    if (!ok || !ct_box_valid (&b)) {
       g_set_error (error, GST_RESOURCE_ERROR, GST_RESOURCE_ERROR_SETTINGS,
           "target %u \"%s\": %s", i + 1, items[i], ok
-          ? "width and height must be 1 px at least"
-          : "expected x,y,w,h (pixels within +-2^24, boxes separated by "
-          "';')");
+          ? "expected x,y,w,h with width and height 1 px at least and every "
+          "value within +-2^24 px"
+          : "expected x,y,w,h (pixels, boxes separated by ';')");
       g_strfreev (items);
       g_array_free (boxes, TRUE);
       return NULL;
     }
-    ct_box b = { v[0], v[1], v[2], v[3] };
     g_array_append_val (boxes, b);
   }
   g_strfreev (items);

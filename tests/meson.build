@@ -55,9 +55,7 @@ if build_plugin and gstcheck_dep.found()
     timeout : 300)
 endif
 
-if build_plugin
-  subdir('fuzz')
-endif
+subdir('fuzz')
 
 bench_params = executable('bench-params', 'bench-params.c',
   dependencies : [scene_dep, libm])

@@ -1,4 +1,5 @@
 /* The tracker's public contract: arguments, ids, lifecycle, errors. */
+#include <limits.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -68,6 +69,40 @@ START_TEST (test_bad_params)
   ck_assert_int_eq (ct_tracker_new (&p, NULL, &t, &err), CT_ERR_INVALID);
   ck_assert_int_eq (ct_tracker_new (&p, &rng, NULL, &err), CT_ERR_INVALID);
   ck_assert_str_eq (ct_status_name (CT_ERR_FULL), "tracker full");
+}
+END_TEST
+
+START_TEST (test_range_table)
+{
+  /* Every field of the table: its default inside, each end accepted, a
+   * step past either end refused and named. */
+  int n;
+  const ct_param_range *r = ct_params_ranges (&n);
+  ck_assert_int_ge (n, 25);
+  for (int i = 0; i < n; i++) {
+    ck_assert_ptr_eq (ct_params_find_range (r[i].name), &r[i]);
+    ct_params p;
+    ct_params_init (&p);
+    double def = ct_params_get (&p, &r[i]);
+    ck_assert_msg (def >= r[i].min && def <= r[i].max, "%s", r[i].name);
+    double step = r[i].type == CT_PARAM_INT ? 1.0 : 1e-3 * (1 + r[i].max);
+    double ends[2] = { r[i].min, r[i].max };
+    for (int e = 0; e < 2; e++) {
+      ct_params_set (&p, &r[i], ends[e]);
+      ck_assert_msg (ct_params_validate (&p, NULL) == CT_OK, "%s", r[i].name);
+      ct_error err;
+      ct_params_set (&p, &r[i], ends[e] + (e ? step : -step));
+      ck_assert_int_eq (ct_params_validate (&p, &err), CT_ERR_INVALID);
+      ck_assert_msg (strstr (err.message, r[i].name) != NULL, "%s: %s",
+          r[i].name, err.message);
+    }
+  }
+  ck_assert_ptr_null (ct_params_find_range ("no_such_field"));
+  /* A double far past int is clamped on the way in, never cast as is. */
+  ct_params p;
+  ct_params_init (&p);
+  ct_params_set (&p, ct_params_find_range ("n_particles"), 1e300);
+  ck_assert_int_eq (p.n_particles, INT_MAX);
 }
 END_TEST
 
@@ -389,6 +424,7 @@ tracker_suite (void)
   TCase *api = tcase_create ("api");
   tcase_add_checked_fixture (api, setup, teardown);
   tcase_add_test (api, test_bad_params);
+  tcase_add_test (api, test_range_table);
   tcase_add_test (api, test_add_rejects_bad_boxes);
   tcase_add_test (api, test_ids);
   tcase_add_test (api, test_full);

@@ -79,13 +79,6 @@ ct_eval_read_init (const char *path, int from, int to, GError ** error)
       goto fail;
     }
     ct_eval_init row;
-    int box_at = otb ? 0 : 2;
-    for (int k = box_at; k < box_at + 4; k++)
-      if (!(fabs (v[k]) <= CT_BOX_LIMIT)) {
-        g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_INVAL,
-            "%s:%d: box value %g is beyond +-2^24 px", path, i + 1, v[k]);
-        goto fail;
-      }
     if (otb) {
       /* Line k is frame k; only the first counts, at frame max (1, from). */
       if (otb_line++ > 0)
@@ -125,9 +118,12 @@ ct_eval_read_init (const char *path, int from, int to, GError ** error)
           || g_hash_table_contains (started, GUINT_TO_POINTER (row.id)))
         continue;
     }
-    if (!(row.box.w > 0 && row.box.h > 0)) {
+    /* The tracker's own rule; a value past a float's range became
+     * infinite and fails it too. */
+    if (!ct_box_valid (&row.box)) {
       g_set_error (error, G_FILE_ERROR, G_FILE_ERROR_INVAL,
-          "%s:%d: the box has no area", path, i + 1);
+          "%s:%d: the box has no area of 1x1 px at least, or lies beyond "
+          "+-2^24 px", path, i + 1);
       goto fail;
     }
     g_hash_table_add (started, GUINT_TO_POINTER (row.id));

@@ -24,7 +24,7 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
   if (rows != NULL) {
     for (guint i = 0; i < rows->len; i++) {
       const ct_eval_init *r = &g_array_index (rows, ct_eval_init, i);
-      if (r->frame < 1 || !(r->box.w > 0 && r->box.h > 0))
+      if (r->frame < 1 || !ct_box_valid (&r->box))
         abort ();
     }
     g_array_free (rows, TRUE);

@@ -9,6 +9,7 @@ fuzz_targets = {
     'inc' : include_directories('../../plugin'),
     'suite' : 'plugin',
     'random' : '20000',
+    'plugin' : true,
   },
   'init' : {
     'sources' : ['fuzz-init.c', meson.project_source_root() / 'tools' / 'ct-eval-init.c'],
@@ -16,6 +17,7 @@ fuzz_targets = {
     'inc' : include_directories('../../tools'),
     'suite' : 'plugin',
     'random' : '5000',
+    'plugin' : true,
   },
   'process' : {
     'sources' : ['fuzz-process.c'],
@@ -23,10 +25,15 @@ fuzz_targets = {
     'inc' : include_directories('.'),
     'suite' : 'lib',
     'random' : '3000',
+    'plugin' : false,
   },
 }
 
 foreach name, t : fuzz_targets
+  # The parsers fuzzed with the plugin's and the tool's code need GStreamer.
+  if t['plugin'] and not build_plugin
+    continue
+  endif
   if get_option('libfuzzer')
     executable('fuzz-' + name, t['sources'],
       include_directories : t['inc'], dependencies : t['deps'],

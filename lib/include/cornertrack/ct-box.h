@@ -17,7 +17,7 @@ extern "C" {
 /* The largest magnitude of a box coordinate or size the tracker takes, px:
  * 2^24, where a float still counts whole pixels. Frames are at most 32768
  * px a side (ct_frame_validate), so no real box comes near it. */
-#define CT_BOX_LIMIT 16777216.0f
+#define CT_BOX_LIMIT 16777216.0f /* 2^24 */
 
 /* A box in whole pixels, inside a frame. */
 typedef struct {
