@@ -33,6 +33,15 @@
  * A track runs until it is lost for #GstCornerTrack:lost-timeout frames,
  * then #GstCornerTrack::target-dropped announces it.
  *
+ * A box must be 1x1 px at least, within +-2^24 px, and overlap the frame
+ * (a box given before the first caps is checked when they arrive). Boxes
+ * refused are reported in one warning for each start, signal or frame.
+ * Properties marked "applies at start" are refused, with a warning, once
+ * the element has left READY.
+ *
+ * Frames are RGB-family, I420, NV12 or GRAY8 (grayscale and infrared
+ * cameras: the colour cue then sees grey), 8 to 32768 px a side.
+ *
  * ## The meta
  * Each #GstVideoRegionOfInterestMeta has `roi_type` from
  * #GstCornerTrack:roi-type, the box clipped to the frame, and `id` set to
