@@ -84,9 +84,15 @@ def run_cvtracker(pattern, first_box, n_frames):
     Gst.init(None)
     x, y, w, h = [int(round(v)) for v in first_box]
     caps = "image/png" if pattern.endswith(".png") else "image/jpeg"
+    # GStreamer 1.22's jpegdec fails on one-channel JPEGs; libav's decoder
+    # gives GRAY8 (as cornertrack-eval does).
+    first = cv2.imread(pattern % 1, cv2.IMREAD_UNCHANGED)
+    decoder = ("pngdec" if caps == "image/png" else
+               "avdec_mjpeg" if first is not None and first.ndim == 2
+               else "jpegdec")
     p = Gst.parse_launch(
         f'multifilesrc location="{pattern}" index=1 stop-index={n_frames} '
-        f'caps="{caps},framerate=30/1" ! jpegdec ! videoconvert ! '
+        f'caps="{caps},framerate=30/1" ! {decoder} ! videoconvert ! '
         f"identity name=before ! cvtracker draw-rect=false "
         f"object-initial-x={x - 1} object-initial-y={y - 1} "
         f"object-initial-width={w} object-initial-height={h} ! "
