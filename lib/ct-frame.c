@@ -6,6 +6,8 @@
 #include "ct-private.h"
 
 #include <math.h>
+#include <sched.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -139,7 +141,7 @@ ct_binmap_resize (ct_binmap *map, int width, int height)
 {
   size_t nb = (size_t) blocks_across (width) * blocks_across (height);
   uint16_t *bins = malloc ((size_t) width * height * sizeof *bins);
-  uint32_t *stamp = calloc (nb, sizeof *stamp);
+  _Atomic uint32_t *stamp = calloc (nb, sizeof *stamp);
   if (bins == NULL || stamp == NULL) {
     free (bins);
     free (stamp);
@@ -165,11 +167,36 @@ ct_binmap_release (ct_binmap *map)
 void
 ct_binmap_new_frame (ct_binmap *map)
 {
-  if (++map->frame == 0) {
-    /* After 2^32 frames the stamps would be taken for current ones. */
-    memset (map->stamp, 0, (size_t) blocks_across (map->width)
-        * blocks_across (map->height) * sizeof *map->stamp);
+  if (++map->frame == CT_BINMAP_FILLING) {
+    /* After 2^31 frames the stamps would be taken for current ones. No
+     * thread fills between frames, so a plain reset is safe. */
+    size_t nb = (size_t) blocks_across (map->width)
+        * blocks_across (map->height);
+    for (size_t i = 0; i < nb; i++)
+      atomic_store_explicit (&map->stamp[i], 0, memory_order_relaxed);
     map->frame = 1;
+  }
+}
+
+/* Claims block st for this frame; false when it is filled already. A block
+ * another thread is filling is waited for, so that on return the bins are
+ * either this thread's to fill or complete. */
+static bool
+claim_block (_Atomic uint32_t *st, uint32_t frame)
+{
+  uint32_t seen = atomic_load_explicit (st, memory_order_acquire);
+  for (;;) {
+    if (seen == frame)
+      return false;
+    if (seen == (frame | CT_BINMAP_FILLING)) {
+      sched_yield ();
+      seen = atomic_load_explicit (st, memory_order_acquire);
+      continue;
+    }
+    if (atomic_compare_exchange_weak_explicit (st, &seen,
+            frame | CT_BINMAP_FILLING, memory_order_acquire,
+            memory_order_acquire))
+      return true;
   }
 }
 
@@ -187,16 +214,16 @@ ct_binmap_fill (ct_binmap *map, const ct_frame *f, int x0, int y0, int x1,
   for (int by = y0 / CT_BINMAP_BLOCK; by <= (y1 - 1) / CT_BINMAP_BLOCK; by++)
     for (int bx = x0 / CT_BINMAP_BLOCK; bx <= (x1 - 1) / CT_BINMAP_BLOCK;
         bx++) {
-      uint32_t *st = &map->stamp[(size_t) by * across + bx];
-      if (*st == map->frame)
+      _Atomic uint32_t *st = &map->stamp[(size_t) by * across + bx];
+      if (!claim_block (st, map->frame))
         continue;
-      *st = map->frame;
       int px0 = bx * CT_BINMAP_BLOCK, py0 = by * CT_BINMAP_BLOCK;
       int px1 = px0 + CT_BINMAP_BLOCK, py1 = py0 + CT_BINMAP_BLOCK;
       if (px1 > map->width) px1 = map->width;
       if (py1 > map->height) py1 = map->height;
       for (int y = py0; y < py1; y++)
         fill_row (f, y, px0, px1, map->bins + (size_t) y * map->width);
+      atomic_store_explicit (st, map->frame, memory_order_release);
     }
 }
 

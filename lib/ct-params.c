@@ -36,6 +36,7 @@ ct_params_init (ct_params *p)
   p->lost_timeout = 25;
   p->confident_threshold = 0.4;
   p->region_margin = 16.0;
+  p->n_threads = 0;
   ct_klt_params_init (&p->klt);
 }
 
@@ -73,6 +74,7 @@ static const ct_param_range ranges[] = {
   INT_FIELD (lost_timeout, 0, 100000),
   DOUBLE_FIELD (confident_threshold, 0.0, 1.0),
   DOUBLE_FIELD (region_margin, 0.0, 1000.0),
+  INT_FIELD (n_threads, 0, CT_MAX_THREADS),
   INT_FIELD (klt.max_features, CT_KLT_MAX_FEATURES_MIN,
       CT_KLT_MAX_FEATURES_MAX),
 };

@@ -42,13 +42,20 @@ float ct_median (float *v, int n);
  * the targets need, so that every format gives the same histograms. Filling
  * goes by blocks of CT_BINMAP_BLOCK x CT_BINMAP_BLOCK pixels, each stamped
  * with the frame it was filled for, so that the regions of several targets
- * and steps cost each pixel one conversion a frame. */
+ * and steps cost each pixel one conversion a frame. Targets stepped on
+ * several threads fill one map: a block's stamp is claimed atomically
+ * (CT_BINMAP_FILLING), and a thread that needs a block being filled waits
+ * for it. */
 typedef struct {
   int width, height;
   uint16_t *bins;   /* width * height */
-  uint32_t *stamp;  /* one per block, row-major; NULL: the map is complete */
-  uint32_t frame;   /* the current frame's stamp, never 0 */
+  _Atomic uint32_t *stamp; /* one per block, row-major; NULL: the map is
+                            * complete */
+  uint32_t frame;   /* the current frame's stamp, in 1..CT_BINMAP_FILLING-1 */
 } ct_binmap;
+
+/* Set on a block's stamp while one thread fills it. */
+#define CT_BINMAP_FILLING 0x80000000u
 
 #define CT_BINMAP_BLOCK 16
 
@@ -63,7 +70,8 @@ ct_rgb_bin (int r, int g, int b)
 void ct_yuv_to_rgb (int y, int u, int v, int rgb[3]);
 
 /* Makes map->bins valid inside [x0, x1) x [y0, y1) (clipped) for frame:
- * fills the blocks there not yet filled since ct_binmap_new_frame(). */
+ * fills the blocks there not yet filled since ct_binmap_new_frame(). Safe
+ * from several threads at once. */
 void ct_binmap_fill (ct_binmap *map, const ct_frame *frame, int x0, int y0,
     int x1, int y1);
 
@@ -243,6 +251,7 @@ typedef struct {
   ct_target_phase phase;
   uint32_t id;
   ct_box box;        /* current box; for a pending target, the initial one */
+  ct_rng rng;        /* its own stream: the same draws on any thread */
 
   /* The particle filter (ct-particles.c). */
   ct_pt *particles;  /* n_particles * n_corners */
@@ -286,10 +295,10 @@ typedef struct {
   int width, height;
 } ct_observation;
 
-/* Everything a target step needs besides itself; scratch is the tracker's. */
+/* Everything a target step needs besides itself; scratch is the thread's. */
 typedef struct {
   const ct_params *p;
-  ct_rng *rng;
+  ct_rng *rng;             /* the target's own */
   const ct_box *occluders; /* other targets' boxes: the occlusion areas O */
   int n_occluders;
   const uint32_t *taken;   /* feature ids other targets' corners hold */
@@ -309,8 +318,9 @@ void ct_target_release (ct_target *tg);
 void ct_target_init (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
 
-/* One frame of an active target: association, the particle filter, the
- * box, its colour search and the track state. */
+/* One frame of an active target after ct_target_choose_proposals: the
+ * particle filter, the box, its colour search and the track state. Reads
+ * no other target, so that targets step in parallel. */
 void ct_target_step (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
 

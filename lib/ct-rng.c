@@ -10,19 +10,33 @@ rotl (uint64_t x, int k)
   return (x << k) | (x >> (64 - k));
 }
 
+/* splitmix64's output function: a bijection that scatters nearby inputs. */
+static uint64_t
+mix (uint64_t x)
+{
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
 void
 ct_rng_seed (ct_rng *rng, uint64_t seed)
 {
   uint64_t z = seed;
   for (int i = 0; i < 4; i++) {
     z += 0x9e3779b97f4a7c15ULL;
-    uint64_t x = z;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    rng->s[i] = x ^ (x >> 31);
+    rng->s[i] = mix (z);
   }
   rng->spare = 0.0;
   rng->has_spare = 0;
+}
+
+void
+ct_rng_derive (ct_rng *rng, uint64_t key, uint64_t stream)
+{
+  /* Hashing the stream first keeps two streams' seeds from differing by a
+   * multiple of splitmix's increment, which would overlap their states. */
+  ct_rng_seed (rng, key ^ mix (stream + 0x9e3779b97f4a7c15ULL));
 }
 
 uint64_t

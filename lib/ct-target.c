@@ -199,7 +199,6 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   float h = (float) p->patch_radius;
 
   memcpy (tg->prev, tg->est, (size_t) n * sizeof *tg->prev);
-  ct_target_choose_proposals (tg, obs, ctx);
   ct_particles_step (tg, obs, ctx);
 
   /* The corners' references are taken where their own filter put them,

@@ -1,5 +1,12 @@
 /* The multi-target tracker: one KLT pass per frame shared by every target,
- * occlusion areas from the other targets' boxes, ids, loss and dropping. */
+ * occlusion areas from the other targets' boxes, ids, loss and dropping.
+ *
+ * A frame runs in three parts. What couples the targets runs first, in slot
+ * order: starting pending targets and choosing each corner's branch of eq.
+ * 5, where a corner may not take a feature another target holds. The
+ * particle filters, the boxes and their colour searches then run in
+ * parallel: each reads only its own target, the frame, and the boxes every
+ * target had before the frame. Duplicates and dropping run last. */
 #include "ct-private.h"
 
 #include <math.h>
@@ -8,11 +15,23 @@
 #include <time.h>
 
 #include "ct-error-private.h"
+#include "ct-pool.h"
 #include "ct-sort.h"
+
+/* One thread's scratch for the target steps it runs. */
+typedef struct {
+  ct_step_ctx ctx;
+  ct_box *occluders;
+  uint32_t *taken;
+  ct_pt *near;
+  int *near_index, *zone_index;
+  ct_hist_scratch hist;
+  float box_scratch[CT_HIST_BINS];
+} ct_worker;
 
 struct ct_tracker {
   ct_params p;
-  ct_rng *rng;
+  uint64_t stream_key;  /* each target's random stream derives from it */
   ct_klt *klt;
   ct_target *targets;   /* max_targets slots, allocated once */
   uint32_t next_id;
@@ -24,15 +43,14 @@ struct ct_tracker {
   int n_dropped;
   ct_timing timing;
 
+  ct_pool *pool;
+  ct_worker *workers;   /* one per pool thread */
+  int n_workers;
+
   /* Per-frame scratch, sized at creation. */
   ct_box *regions;
   ct_box *boxes;        /* every slot's box before this frame's step */
-  ct_box *occluders;
-  uint32_t *taken;
-  ct_pt *near;
-  int *near_index, *zone_index;
-  ct_hist_scratch hist;
-  float box_scratch[CT_HIST_BINS];
+  int *stepped;         /* the slots stepped in parallel this frame */
 };
 
 static double
@@ -41,6 +59,43 @@ now_ms (void)
   struct timespec ts;
   clock_gettime (CLOCK_MONOTONIC, &ts);
   return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+static bool
+worker_alloc (ct_worker *w, const ct_params *p)
+{
+  size_t nt = (size_t) p->max_targets, nf = 2 * (size_t) p->klt.max_features;
+  w->occluders = calloc (nt, sizeof *w->occluders);
+  w->taken = calloc (nt * (size_t) p->n_corners, sizeof *w->taken);
+  w->near = calloc (nf, sizeof *w->near);
+  w->near_index = calloc (nf, sizeof *w->near_index);
+  w->zone_index = calloc (nf, sizeof *w->zone_index);
+  ct_step_ctx ctx = { p, NULL, w->occluders, 0, w->taken, 0, w->near,
+    w->near_index, w->zone_index, &w->hist, w->box_scratch };
+  w->ctx = ctx;
+  return w->occluders && w->taken && w->near && w->near_index
+      && w->zone_index;
+}
+
+static void
+worker_release (ct_worker *w)
+{
+  free (w->occluders);
+  free (w->taken);
+  free (w->near);
+  free (w->near_index);
+  free (w->zone_index);
+}
+
+/* The pool's size for p: n_threads, or the cores for 0, and never more
+ * threads than targets. */
+static int
+pool_threads (const ct_params *p)
+{
+  int n = p->n_threads > 0 ? p->n_threads : ct_pool_cores ();
+  if (n > CT_MAX_THREADS)
+    n = CT_MAX_THREADS;
+  return n < p->max_targets ? n : p->max_targets;
 }
 
 ct_status
@@ -57,26 +112,30 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
   if (t == NULL)
     return ct_error_set (err, CT_ERR_NOMEM, "tracker: out of memory");
   t->p = *p;
-  t->rng = rng;
+  t->stream_key = ct_rng_next (rng);
   t->next_id = 1;
   st = ct_klt_new (&p->klt, &t->klt, err);
   if (st != CT_OK) {
     free (t);
     return st;
   }
-  size_t nt = (size_t) p->max_targets, nf = 2 * (size_t) p->klt.max_features;
+  size_t nt = (size_t) p->max_targets;
   t->targets = calloc (nt, sizeof *t->targets);
   t->tracks = calloc (nt, sizeof *t->tracks);
   t->dropped = calloc (nt, sizeof *t->dropped);
   t->regions = calloc (nt, sizeof *t->regions);
   t->boxes = calloc (nt, sizeof *t->boxes);
-  t->occluders = calloc (nt, sizeof *t->occluders);
-  t->taken = calloc (nt * (size_t) p->n_corners, sizeof *t->taken);
-  t->near = calloc (nf, sizeof *t->near);
-  t->near_index = calloc (nf, sizeof *t->near_index);
-  t->zone_index = calloc (nf, sizeof *t->zone_index);
+  t->stepped = calloc (nt, sizeof *t->stepped);
+  t->pool = ct_pool_new (pool_threads (p));
   bool ok = t->targets && t->tracks && t->dropped && t->regions && t->boxes
-      && t->occluders && t->taken && t->near && t->near_index && t->zone_index;
+      && t->stepped && t->pool;
+  if (ok) {
+    int nw = ct_pool_size (t->pool);
+    t->workers = calloc ((size_t) nw, sizeof *t->workers);
+    ok = t->workers != NULL;
+    for (int w = 0; ok && w < nw; w++, t->n_workers++)
+      ok = worker_alloc (&t->workers[w], &t->p);
+  }
   for (size_t i = 0; ok && i < nt; i++)
     ok = ct_target_alloc (&t->targets[i], p);
   if (!ok) {
@@ -96,16 +155,16 @@ ct_tracker_free (ct_tracker *t)
     for (int i = 0; i < t->p.max_targets; i++)
       ct_target_release (&t->targets[i]);
   ct_klt_free (t->klt);
+  ct_pool_free (t->pool);
+  for (int w = 0; w < t->n_workers; w++)
+    worker_release (&t->workers[w]);
+  free (t->workers);
   free (t->targets);
   free (t->tracks);
   free (t->dropped);
   free (t->regions);
   free (t->boxes);
-  free (t->occluders);
-  free (t->taken);
-  free (t->near);
-  free (t->near_index);
-  free (t->zone_index);
+  free (t->stepped);
   ct_binmap_release (&t->map);
   free (t);
 }
@@ -145,6 +204,7 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   if (id >= t->next_id)
     t->next_id = id == UINT32_MAX ? UINT32_MAX : id + 1;
   tg->id = id;
+  ct_rng_derive (&tg->rng, t->stream_key, id);
   tg->box = *box;
   tg->phase = CT_TARGET_PENDING;
   tg->age = tg->since_confident = tg->lost_streak = tg->resamples = 0;
@@ -309,22 +369,68 @@ ensure_map (ct_tracker *t, int width, int height, ct_error *err)
   return CT_OK;
 }
 
-/* Occlusion areas and held features for slot self: everything the other
- * targets had before this frame. */
-static void
-context_for (ct_tracker *t, int self, ct_step_ctx *ctx)
+/* Slot self's view of the others into w's context: their boxes before this
+ * frame (the occlusion areas), and with held, the features their corners
+ * hold now. */
+static ct_step_ctx *
+context_for (ct_tracker *t, int self, ct_worker *w, bool held)
 {
+  ct_step_ctx *ctx = &w->ctx;
   ctx->n_occluders = 0;
   ctx->n_taken = 0;
+  ctx->rng = &t->targets[self].rng;
   for (int i = 0; i < t->p.max_targets; i++) {
     const ct_target *o = &t->targets[i];
     if (i == self || o->phase != CT_TARGET_ACTIVE)
       continue;
-    t->occluders[ctx->n_occluders++] = t->boxes[i];
-    for (int c = 0; c < t->p.n_corners; c++)
+    w->occluders[ctx->n_occluders++] = t->boxes[i];
+    for (int c = 0; held && c < t->p.n_corners; c++)
       if (o->assoc[c].feature != 0)
-        t->taken[ctx->n_taken++] = o->assoc[c].feature;
+        w->taken[ctx->n_taken++] = o->assoc[c].feature;
   }
+  return ctx;
+}
+
+typedef struct {
+  ct_tracker *t;
+  const ct_observation *obs;
+} frame_job;
+
+/* The parallel part of a frame for one target (ct_pool_fn). */
+static void
+step_target (void *data, int item, int worker)
+{
+  const frame_job *job = data;
+  ct_tracker *t = job->t;
+  int slot = t->stepped[item];
+  ct_step_ctx *ctx = context_for (t, slot, &t->workers[worker], false);
+  ct_target_step (&t->targets[slot], job->obs, ctx);
+}
+
+/* The coupled part of a frame, in slot order: starts pending targets and
+ * chooses the others' proposals; lists in t->stepped the targets to step. */
+static int
+start_and_choose (ct_tracker *t, const ct_observation *obs)
+{
+  int n = 0;
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_target *tg = &t->targets[i];
+    if (tg->phase == CT_TARGET_FREE)
+      continue;
+    ct_step_ctx *ctx = context_for (t, i, &t->workers[0], true);
+    if (tg->phase == CT_TARGET_PENDING) {
+      ct_target_init (tg, obs, ctx);
+      if (tg->box.w <= 0 || tg->box.h <= 0) {
+        /* The whole initial box lies outside the frame. */
+        tg->phase = CT_TARGET_FREE;
+        t->dropped[t->n_dropped++] = tg->id;
+      }
+      continue;
+    }
+    ct_target_choose_proposals (tg, obs, ctx);
+    t->stepped[n++] = i;
+  }
+  return n;
 }
 
 ct_status
@@ -371,25 +477,9 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
   ct_observation obs = { NULL, 0, colour, &t->map, colour->width,
     colour->height };
   obs.feats = ct_klt_features (t->klt, &obs.n_feats);
-  ct_step_ctx ctx = { &t->p, t->rng, t->occluders, 0, t->taken, 0, t->near,
-    t->near_index, t->zone_index, &t->hist, t->box_scratch };
-
-  for (int i = 0; i < t->p.max_targets; i++) {
-    ct_target *tg = &t->targets[i];
-    if (tg->phase == CT_TARGET_FREE)
-      continue;
-    context_for (t, i, &ctx);
-    if (tg->phase == CT_TARGET_PENDING) {
-      ct_target_init (tg, &obs, &ctx);
-      if (tg->box.w <= 0 || tg->box.h <= 0) {
-        /* The whole initial box lies outside the frame. */
-        tg->phase = CT_TARGET_FREE;
-        t->dropped[t->n_dropped++] = tg->id;
-      }
-      continue;
-    }
-    ct_target_step (tg, &obs, &ctx);
-  }
+  int n_stepped = start_and_choose (t, &obs);
+  frame_job job = { t, &obs };
+  ct_pool_run (t->pool, n_stepped, step_target, &job);
   suppress_duplicates (t);
   for (int i = 0; i < t->p.max_targets; i++) {
     ct_target *tg = &t->targets[i];

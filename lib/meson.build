@@ -30,6 +30,9 @@ ct_public_headers = files(
   'include/cornertrack/ct-tracker.h',
 )
 
+# The targets' filter steps run on a pool of POSIX threads (ct-pool.c).
+threads_dep = dependency('threads')
+
 ct_sources = files(
   'ct-associate.c',
   'ct-box.c',
@@ -43,6 +46,7 @@ ct_sources = files(
   'ct-meanshift.c',
   'ct-params.c',
   'ct-particles.c',
+  'ct-pool.c',
   'ct-proposal.c',
   'ct-rng.c',
   'ct-shape.c',
@@ -61,7 +65,7 @@ ct_private_inc = include_directories('.')
 # the shared library exports only the public API (cornertrack.map).
 ct_core = static_library('cornertrack-core', ct_sources,
   include_directories : [ct_public_inc, ct_private_inc],
-  dependencies : [opencv_dep, libm],
+  dependencies : [opencv_dep, libm, threads_dep],
   pic : true)
 
 ct_map = meson.current_source_dir() / 'cornertrack.map'
@@ -69,7 +73,7 @@ libcornertrack = library('cornertrack',
   link_whole : ct_core,
   link_args : ['-Wl,--version-script=' + ct_map],
   link_depends : 'cornertrack.map',
-  dependencies : [opencv_dep, libm],
+  dependencies : [opencv_dep, libm, threads_dep],
   version : meson.project_version(),
   install : true)
 
@@ -78,7 +82,7 @@ install_headers(ct_public_headers, subdir : 'cornertrack')
 cornertrack_dep = declare_dependency(
   link_with : libcornertrack,
   include_directories : ct_public_inc,
-  dependencies : [libm])
+  dependencies : [libm, threads_dep])
 
 pkg = import('pkgconfig')
 pkg.generate(libcornertrack,
@@ -89,4 +93,4 @@ pkg.generate(libcornertrack,
 cornertrack_internal_dep = declare_dependency(
   link_with : ct_core,
   include_directories : [ct_public_inc, ct_private_inc],
-  dependencies : [opencv_dep, libm])
+  dependencies : [opencv_dep, libm, threads_dep])

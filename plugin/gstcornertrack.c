@@ -134,6 +134,7 @@ enum
   PROP_COLOUR_HOLD,
   PROP_SCALE_GAIN,
   PROP_DUPLICATE_IOU,
+  PROP_N_THREADS,
   PROP_TARGETS,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
@@ -659,6 +660,7 @@ static const struct
   {PROP_COLOUR_HOLD, "colour_hold"},
   {PROP_SCALE_GAIN, "scale_gain"},
   {PROP_DUPLICATE_IOU, "duplicate_iou"},
+  {PROP_N_THREADS, "n_threads"},
 };
 
 static const ct_param_range *
@@ -1012,6 +1014,19 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
   g_object_class_install_property (gobject_class, PROP_MAX_TARGETS,
       tracker_pspec (PROP_MAX_TARGETS, "max-targets", "Maximum targets",
           "Targets followed at once at most (applies at start)"));
+  /**
+   * GstCornerTrack:n-threads:
+   *
+   * Threads for the targets' particle filters, the streaming thread's
+   * included; 0 takes the machine's cores. The tracks are the same for
+   * every value: each target draws from its own random stream, derived from
+   * #GstCornerTrack:seed and its id. With several pipelines on few cores,
+   * 1 leaves the other cores to them.
+   */
+  g_object_class_install_property (gobject_class, PROP_N_THREADS,
+      tracker_pspec (PROP_N_THREADS, "n-threads", "Threads",
+          "Threads for the targets' filters, 0 for the machine's cores "
+          "(applies at start)"));
   /**
    * GstCornerTrack:lost-timeout:
    *

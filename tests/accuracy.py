@@ -1,8 +1,9 @@
-"""The accuracy guard: cornertrack on every real sequence of ../shared/data
-must not fall below the figures it measured when the guards were set, less a
-margin. A guard against regressions, not a target. A sequence found there
-without a guard fails, so that none goes unwatched. Exit 77 (skipped) when
-../shared/data is absent.
+"""The accuracy guard: cornertrack on every real sequence of ../shared/data,
+the mean over seeds 1-3, must not fall below the figures it measured when the
+guards were set, less a margin: the mean, since one seed alone moves a
+sequence by up to 0.4 (docs/evaluation.md). A guard against regressions, not
+a target. A sequence found there without a guard fails, so that none goes
+unwatched. Exit 77 (skipped) when ../shared/data is absent.
 
     accuracy.py EVAL_BINARY PLUGIN_DIR OUT_DIR
 """
@@ -11,24 +12,26 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 
-# Measured 2026-12-14 with scripts/track_all.py (seed 1, defaults), the
-# figures of docs/evaluation.md. Each guard is the measurement less 0.05
-# (MOTA: less 0.1, as another seed alone moves it by up to 0.08).
+# Measured 2026-12-14 with scripts/score_seeds.py (seeds 1-3, defaults),
+# the figures of docs/evaluation.md. Each guard is the three seeds' mean less
+# 0.05 (MOTA: 0.1) or less twice its standard error, whichever is more: deer
+# swings between 0.2 and 0.57 with the seed alone.
 MIN_SUCCESS_AUC = {
-    "dtb70_surfing06": 0.423, "otb_coke": 0.479, "otb_crossing": 0.595,
-    "otb_deer": 0.017, "otb_freeman1": 0.157, "otb_motorrolling": 0.290,
-    "otb_subway": 0.167, "otb_suv": 0.233, "vot2015_ball1": 0.732,
-    "vot_bag": 0.440,
+    "dtb70_surfing06": 0.439, "otb_coke": 0.393, "otb_crossing": 0.594,
+    "otb_deer": 0.075, "otb_freeman1": 0.156, "otb_motorrolling": 0.094,
+    "otb_subway": 0.170, "otb_suv": 0.260, "vot2015_ball1": 0.733,
+    "vot_bag": 0.402,
 }
 MIN_MOT = {
-    "pets09_s2l1": {"mota": 0.170, "idf1": 0.453},
-    "mot15_adl_rundle6_part": {"mota": -0.353, "idf1": 0.301},
+    "pets09_s2l1": {"mota": 0.104, "idf1": 0.408},
+    "mot15_adl_rundle6_part": {"mota": -0.367, "idf1": 0.299},
 }
+SEEDS = (1, 2, 3)
 
 
 def main(argv):
     import ctscore
-    import track_all
+    import score_seeds
     if not os.path.isdir(ctscore.DATA):
         print(f"accuracy: no {ctscore.DATA}: skipped")
         return 77
@@ -36,27 +39,23 @@ def main(argv):
     os.makedirs(out, exist_ok=True)
     failures = []
 
-    def check(name, what, value, guard):
+    def check(name, what, values, guard):
+        value = sum(values) / len(values)
         ok = guard is not None and value >= guard
         shown = "none: add one" if guard is None else f"{guard:.3f}"
-        print(f"accuracy: {name} {what} {value:.3f} (guard {shown}) "
-              f"{'ok' if ok else 'LOW'}")
+        seeds = ", ".join(f"{v:.3f}" for v in values)
+        print(f"accuracy: {name} {what} {value:.3f} (seeds {seeds}; guard "
+              f"{shown}) {'ok' if ok else 'LOW'}")
         if not ok:
             failures.append(f"{name} {what}")
 
-    for name, (folder, _) in ctscore.SINGLE.items():
-        tracks, _ = track_all.track_sequence(name, out, (), binary, plugins)
-        gt = ctscore.read_boxes(os.path.join(ctscore.DATA, folder, "gt.txt"))
-        rows = ctscore.read_rows(tracks)
-        boxes = ctscore.single_track(rows[rows[:, 1] == 1], len(gt), gt[0])
-        check(name, "success AUC", ctscore.otb_figures(boxes, gt)[
-            "success_auc"], MIN_SUCCESS_AUC.get(name))
-    for name, (folder, _, last) in ctscore.MULTI.items():
-        tracks, _ = track_all.track_sequence(name, out, (), binary, plugins)
-        m = ctscore.mot_figures(os.path.join(ctscore.DATA, folder, "gt.txt"),
-                                tracks, last)
+    results = score_seeds.score_seeds(out, SEEDS, (), binary, plugins)
+    for name, figs in results.items():
+        if "auc" in figs:
+            check(name, "success AUC", figs["auc"], MIN_SUCCESS_AUC.get(name))
+            continue
         for k in ("mota", "idf1"):
-            check(name, k, m[k], MIN_MOT.get(name, {}).get(k))
+            check(name, k, figs[k], MIN_MOT.get(name, {}).get(k))
     if failures:
         print("accuracy: below the guard: " + ", ".join(failures))
         return 1

@@ -9,6 +9,7 @@ lib_tests = {
   'math' : ['test-math.c'],
   'proposal' : ['test-proposal.c'],
   'scenes' : ['test-scenes.c'],
+  'threads' : ['test-threads.c'],
   'tracker' : ['test-tracker.c'],
 }
 
@@ -71,6 +72,16 @@ if build_plugin
     depends : [cornertrack_eval, gstcornertrack], timeout : 300)
 endif
 
+# Speed beside the library's: whole pipelines, several at once, and the
+# element on the real multi-target sequences (skipped without them).
+if build_plugin
+  benchmark('streams', find_program('sh'),
+    args : [meson.project_source_root() / 'scripts' / 'bench-streams.sh'],
+    env : ['CT_EVAL=' + cornertrack_eval.full_path(),
+      'CT_PLUGINS=' + plugin_build_dir],
+    depends : [cornertrack_eval, gstcornertrack], timeout : 1800)
+endif
+
 # Real sequences from ../shared/data (the test skips without it), scored in
 # the venv scripts/setup.sh makes before it configures the build.
 venv_python = find_program(meson.project_build_root() / 'venv' / 'bin' / 'python',
@@ -83,6 +94,13 @@ if build_plugin and venv_python.found()
     env : ['CT_DATA=' + meson.project_source_root() / '..' / 'shared' / 'data'],
     suite : 'accuracy', depends : [cornertrack_eval, gstcornertrack],
     timeout : 600)
+  eval_path = cornertrack_eval.full_path()
+  benchmark('element', venv_python,
+    args : [meson.project_source_root() / 'scripts' / 'bench_element.py',
+      '--run', '1 thread', eval_path, plugin_build_dir, '1',
+      '--run', '2 threads', eval_path, plugin_build_dir, '2'],
+    env : ['CT_DATA=' + meson.project_source_root() / '..' / 'shared' / 'data'],
+    depends : [cornertrack_eval, gstcornertrack], timeout : 1800)
 elif build_plugin
   message('no build/venv: the accuracy suite needs scripts/setup.sh')
 endif

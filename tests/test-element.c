@@ -636,7 +636,7 @@ GST_START_TEST (test_properties)
   fail_unless_equals_int (max_features, def.klt.max_features);
   fail_unless_equals_int (correction, def.proposal_correction);
   static const gchar *ints[] = { "n-corners", "n-particles", "tra",
-    "max-targets", "lost-timeout", "max-features"
+    "max-targets", "lost-timeout", "max-features", "n-threads"
   };
   static const gchar *doubles[] = { "alpha", "sigma", "patch-radius",
     "resample-threshold"
@@ -659,6 +659,12 @@ GST_START_TEST (test_properties)
   }
   g_object_get (e, "proposal-correction", &correction, NULL);
   fail_unless (correction);
+  /* n-threads: 0 for the cores, up to the library's limit. */
+  GParamSpecInt *threads = G_PARAM_SPEC_INT (g_object_class_find_property
+      (G_OBJECT_GET_CLASS (e), "n-threads"));
+  fail_unless_equals_int (threads->minimum, 0);
+  fail_unless_equals_int (threads->maximum, CT_MAX_THREADS);
+  fail_unless_equals_int (threads->default_value, def.n_threads);
   gst_object_unref (e);
 }
 

@@ -150,6 +150,23 @@ if not any(line.split(",")[1] == "0" for line in open(out)):
     failures.append("id 0 rows")
     print("FAIL: no row for id 0")
 
+# The element's n-threads changes the speed only: the clip's eight walkers
+# give the same rows, byte for byte, on 1, 2 and 4 threads.
+init = os.path.join(os.path.dirname(clip), "pets09-s2l1-first200-init.txt")
+outputs = []
+for n in (1, 2, 4):
+    path = os.path.join(work, f"threads-{n}.txt")
+    rc, text = run("--input", clip, "--init", init, "--output", path,
+                   "--to", "60", "--prop", f"n-threads={n}")
+    expect(f"{n} threads", rc, text, lambda c: c == 0, "frames 60")
+    outputs.append(open(path, "rb").read() if rc == 0 else b"")
+if not outputs[0] or outputs[1] != outputs[0] or outputs[2] != outputs[0]:
+    failures.append("threads")
+    print("FAIL: rows differ between 1, 2 and 4 threads")
+else:
+    rows_alike = outputs[0].count(b"\n")
+    print(f"ok: {rows_alike} rows alike on 1, 2 and 4 threads")
+
 # Without the plugin: a message that says where to look.
 bare = dict(os.environ, GST_PLUGIN_PATH_1_0=work, GST_PLUGIN_PATH=work,
             GST_REGISTRY_1_0=os.path.join(work, "bare-registry.dat"))

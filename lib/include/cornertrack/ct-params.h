@@ -16,6 +16,9 @@
 extern "C" {
 #endif
 
+/* The most threads ct_params.n_threads may ask for. */
+#define CT_MAX_THREADS 64
+
 typedef enum {
   CT_ESTIMATE_MMSE, /* weighted mean of the particles (the paper's) */
   CT_ESTIMATE_MAP   /* the particle of highest weight */
@@ -132,6 +135,10 @@ typedef struct {
   /* New KLT features are searched only in target boxes grown by this margin,
    * px, so that detection cost follows the targets. [0, 1000]; 16. */
   double region_margin;
+  /* Threads for the targets' filter steps, the caller's included; 0 takes
+   * the machine's online cores. The tracks do not depend on it: each target
+   * draws from its own random stream (ct-tracker.h). 0..64; 0. */
+  int n_threads;
 
   ct_klt_params klt;
 } ct_params;

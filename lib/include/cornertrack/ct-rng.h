@@ -3,7 +3,7 @@
  * Every random draw of the tracker goes through one of these, so that the same
  * seed on the same frames gives the same tracks. The generator is
  * xoshiro256** seeded through splitmix64; the struct is public so that it can
- * live on the caller's stack. It is not thread-safe: one per tracker. */
+ * live on the caller's stack. It is not thread-safe: one per thread. */
 #ifndef CT_RNG_H
 #define CT_RNG_H
 
@@ -27,6 +27,9 @@ double ct_rng_uniform (ct_rng *rng);
 uint32_t ct_rng_below (ct_rng *rng, uint32_t n);
 /* Standard normal, Marsaglia's polar method. */
 double ct_rng_gaussian (ct_rng *rng);
+/* Seeds rng with stream `stream` of `key`: distinct streams of one key are
+ * as independent as distinct seeds, whatever order they are drawn in. */
+void ct_rng_derive (ct_rng *rng, uint64_t key, uint64_t stream);
 
 #ifdef __cplusplus
 }

@@ -9,11 +9,13 @@
  * dropped ids), valid until the next call that changes it; frames and
  * params are borrowed for the call only.
  *
- * Threads: a tracker is not thread-safe. Calls on one tracker, and draws
- * from its rng, must not overlap; the caller serialises them (the
- * GStreamer element holds a mutex). Distinct trackers with distinct rngs
- * are independent and may run in parallel. Functions that take no tracker
- * (ct_frame_*, ct_rgb_to_yuv, ct_box_*) are pure and thread-safe. */
+ * Threads: a tracker is not thread-safe. Calls on one tracker must not
+ * overlap; the caller serialises them (the GStreamer element holds a mutex).
+ * Inside ct_tracker_process the targets' filters run on ct_params.n_threads
+ * threads of the tracker's own; the tracks do not depend on how many.
+ * Distinct trackers are independent and may run in parallel. Functions that
+ * take no tracker (ct_frame_*, ct_rgb_to_yuv, ct_box_*) are pure and
+ * thread-safe. */
 #ifndef CT_TRACKER_H
 #define CT_TRACKER_H
 
@@ -71,9 +73,13 @@ typedef struct {
 
 typedef struct ct_tracker ct_tracker;
 
-/* Creates a tracker. rng is borrowed: the caller seeds it, keeps it alive
- * while the tracker lives, and draws nothing else from it meanwhile. All the
- * tracker's memory but the per-resolution colour map is taken here. */
+/* Creates a tracker. rng is read here only: the tracker draws from it the
+ * key of its targets' random streams, and each target draws from its own
+ * stream, derived from that key and its id (ct_rng_derive), so that the
+ * same rng state and the same frames give the same tracks on any number of
+ * threads. All the tracker's memory but the per-resolution colour map, and
+ * its threads, are taken here; threads that cannot be started only slow it
+ * down. */
 ct_status ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
     ct_error *err);
 void ct_tracker_free (ct_tracker *t);
