@@ -1,14 +1,19 @@
 """Measures cornertrack beside its peers on ../shared/data, by the protocol of
 ../shared/data/README.md, in one run, and writes the report's tables and
-plots (docs/eval/). Run it through scripts/evaluate.sh, which builds the
+plots (docs/eval/). Every sequence folder there is found by itself
+(ctscore.discover). Single targets also get CMT (../shared/peers/cmt.py), and
+cornertrack runs twice: with its defaults and as the paper's filter alone
+(colour-search=off). Run it through scripts/evaluate.sh, which builds the
 project and prepares the Python packages.
 
-    evaluate.py [--peers KCF,CSRT,...] [--out DIR] [--report FILE]
+    evaluate.py [--peers KCF,CSRT,...] [--no-cmt] [--only SEQ,...]
+                [--out DIR] [--report FILE]
 """
 import argparse
 import json
 import os
 import re
+import subprocess
 import sys
 
 import numpy as np
@@ -20,6 +25,20 @@ import track_all  # noqa: E402
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), ".."))
 ALL_PEERS = ["KCF", "CSRT", "MedianFlow", "MIL", "MOSSE", "MeanShift"]
+CMT = os.path.join(ROOT, "..", "shared", "peers", "cmt.py")
+# cornertrack's rows in the report: the defaults, and the paper's filter.
+VARIANTS = {"cornertrack": (), "cornertrack colour-search=off":
+            ("colour-search=off",)}
+
+
+def cmt(base, n, out_dir, name):
+    """CMT's boxes (x, y, w, h, has_result per frame, the last box where it
+    has none) and its fps, from its own single-threaded timing."""
+    path = os.path.join(out_dir, f"{name}-CMT.txt")
+    r = subprocess.run(["/usr/bin/python3", CMT, base, "--save", path],
+                       capture_output=True, text=True, check=True)
+    fps = float(r.stdout.strip().splitlines()[-1].split()[-1])
+    return np.loadtxt(path, delimiter=",", ndmin=2)[:n, :4], fps
 
 
 def cornertrack(inp, init, out, last, props=()):
@@ -29,19 +48,24 @@ def cornertrack(inp, init, out, last, props=()):
     return float(m.group(2)), float(m.group(1))
 
 
-def single(name, peers, out_dir):
+def single(name, peers, out_dir, with_cmt):
     folder, pattern = ctscore.SINGLE[name]
     base = os.path.join(ctscore.DATA, folder)
     gt = ctscore.read_boxes(os.path.join(base, "gt.txt"))
     n = len(gt)
     imgs = os.path.join(base, pattern)
     results = {}
-    tracks = os.path.join(out_dir, f"{name}-cornertrack.txt")
-    fps, pipe_fps = cornertrack(imgs, os.path.join(base, "gt.txt"), tracks, n)
-    rows = ctscore.read_rows(tracks)
-    boxes = ctscore.single_track(rows[rows[:, 1] == 1], n, gt[0])
-    results["cornertrack"] = dict(ctscore.otb_figures(boxes, gt), fps=fps,
-                                  pipeline_fps=pipe_fps)
+    for label, props in VARIANTS.items():
+        tracks = os.path.join(out_dir, f"{name}-{label.replace(' ', '-')}.txt")
+        fps, pipe_fps = cornertrack(imgs, os.path.join(base, "gt.txt"),
+                                    tracks, n, props)
+        rows = ctscore.read_rows(tracks)
+        boxes = ctscore.single_track(rows[rows[:, 1] == 1], n, gt[0])
+        results[label] = dict(ctscore.otb_figures(boxes, gt), fps=fps,
+                              pipeline_fps=pipe_fps)
+    if with_cmt:
+        boxes, fps = cmt(base, n, out_dir, name)
+        results["CMT"] = dict(ctscore.otb_figures(boxes, gt), fps=fps)
     for peer in peers:
         out, busy = ctpeers.run_cv(peer, ctpeers.image_frames(imgs, n),
                                    {1: [(1, tuple(gt[0]))]})
@@ -63,10 +87,12 @@ def multi(name, peers, out_dir):
     for r in rows:
         starts.setdefault(int(r[0]), []).append((int(r[1]), tuple(r[2:6])))
     results = {}
-    tracks = os.path.join(out_dir, f"{name}-cornertrack.txt")
-    fps, pipe_fps = cornertrack(os.path.join(base, video), init, tracks, last)
-    results["cornertrack"] = dict(ctscore.mot_figures(gt, tracks, last),
-                                  fps=fps, pipeline_fps=pipe_fps)
+    for label, props in VARIANTS.items():
+        tracks = os.path.join(out_dir, f"{name}-{label.replace(' ', '-')}.txt")
+        fps, pipe_fps = cornertrack(os.path.join(base, video), init, tracks,
+                                    last, props)
+        results[label] = dict(ctscore.mot_figures(gt, tracks, last), fps=fps,
+                              pipeline_fps=pipe_fps)
     for peer in peers:
         out, busy = ctpeers.run_cv(peer, ctpeers.video_frames(
             os.path.join(base, video), last), starts)
@@ -110,10 +136,50 @@ NAMES = {
 }
 
 
+def shown(tracker):
+    """cornertrack's rows in bold."""
+    return f"**{tracker}**" if tracker.startswith("cornertrack") else tracker
+
+
+def summary(report):
+    """One table over the whole set: each tracker's mean and worst success
+    AUC over the single targets and how many it leads, then MOTA, IDF1 and
+    ID switches on each multi-target sequence."""
+    singles = [s for s in ctscore.SINGLE if s in report]
+    trackers = sorted({t for s in singles for t in report[s]})
+    out = ["| tracker | mean success AUC | worst | sequences led (of "
+           f"{len(singles)}) |", "|---|---|---|---|"]
+    rows = []
+    for t in trackers:
+        aucs = {s: report[s][t]["success_auc"] for s in singles
+                if t in report[s]}
+        if len(aucs) < len(singles):
+            continue
+        worst = min(aucs, key=aucs.get)
+        led = [s for s in singles if aucs[s] >= max(
+            v["success_auc"] for v in report[s].values())]
+        rows.append((np.mean(list(aucs.values())), t, aucs[worst], worst,
+                     led))
+    for mean, t, low, worst, led in sorted(rows, reverse=True):
+        name = shown(t)
+        out.append(f"| {name} | {mean:.3f} | {low:.3f} ({worst}) | "
+                   f"{len(led)} |")
+    for seq in ctscore.MULTI:
+        if seq not in report:
+            continue
+        out += ["", f"{seq}:", "", "| tracker | MOTA | IDF1 | ID switches |",
+                "|---|---|---|---|"]
+        for t, v in sorted(report[seq].items(), key=lambda kv: -kv[1]["mota"]):
+            name = shown(t)
+            out.append(f"| {name} | {v['mota']:.3f} | {v['idf1']:.3f} | "
+                       f"{v['num_switches']:.0f} |")
+    return out
+
+
 def tables(report):
     """The report's result tables, in markdown."""
-    out = []
-    for seq in ctscore.SINGLE:
+    out = ["### Summary", ""] + summary(report) + [""]
+    for seq in [s for s in ctscore.SINGLE if s in report]:
         r = report[seq]
         ours = r["cornertrack"]["fps"]
         out += [f"### {NAMES.get(seq, seq)}", "",
@@ -122,13 +188,13 @@ def tables(report):
                 "error px | fps (tracker alone) | cornertrack fps / its fps |",
                 "|---|---|---|---|---|---|"]
         for t, v in sorted(r.items(), key=lambda kv: -kv[1]["success_auc"]):
-            name = f"**{t}**" if t == "cornertrack" else t
+            name = shown(t)
             out.append(f"| {name} | {v['success_auc']:.3f} | "
                        f"{v['precision20']:.3f} | "
                        f"{v['mean_centre_error']:.1f} | {v['fps']:.0f} | "
                        f"{ours / v['fps']:.2f} |")
         out.append("")
-    for seq in ctscore.MULTI:
+    for seq in [s for s in ctscore.MULTI if s in report]:
         r = report[seq]
         ours = r["cornertrack"]["fps"]
         out += [f"### {NAMES.get(seq, seq)}", "",
@@ -136,7 +202,7 @@ def tables(report):
                 "mostly lost | fps (tracker alone) | cornertrack fps / its "
                 "fps |", "|---|---|---|---|---|---|---|---|"]
         for t, v in sorted(r.items(), key=lambda kv: -kv[1]["mota"]):
-            name = f"**{t}**" if t == "cornertrack" else t
+            name = shown(t)
             out.append(f"| {name} | {v['mota']:.3f} | {v['idf1']:.3f} | "
                        f"{v['num_switches']:.0f} | {v['mostly_tracked']:.0f} "
                        f"| {v['mostly_lost']:.0f} | {v['fps']:.1f} | "
@@ -160,6 +226,8 @@ def update_report(path, report):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--peers", default=",".join(ALL_PEERS))
+    ap.add_argument("--no-cmt", dest="cmt", action="store_false")
+    ap.add_argument("--only", help="comma-separated sequences, for a check")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "eval"))
     ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "eval"))
     ap.add_argument("--report", default=os.path.join(ROOT, "docs",
@@ -169,13 +237,18 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.figures, exist_ok=True)
     report = {}
+    only = set(args.only.split(",")) if args.only else None
     for name in ctscore.SINGLE:
+        if only and name not in only:
+            continue
         print(f"evaluate: {name}", flush=True)
-        r = single(name, peers, args.out)
+        r = single(name, peers, args.out, args.cmt and os.path.exists(CMT))
         plots(name, r, args.figures)
         report[name] = {k: {m: v for m, v in d.items()
                             if not m.endswith("curve")} for k, d in r.items()}
     for name in ctscore.MULTI:
+        if only and name not in only:
+            continue
         print(f"evaluate: {name}", flush=True)
         report[name] = multi(name, peers, args.out)
     path = os.path.join(args.figures, "results.json")
