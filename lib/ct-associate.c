@@ -130,8 +130,8 @@ target_motion (const ct_target *tg, const ct_observation *obs,
     m.vx = ct_median (mdx, m.followed);
     m.vy = ct_median (mdy, m.followed);
   } else {
-    m.vx = tg->box_vx;
-    m.vy = tg->box_vy;
+    m.vx = tg->box_vx + obs->camera.x;
+    m.vy = tg->box_vy + obs->camera.y;
   }
   double tol = fmax (p->reassoc_motion, p->motion_ratio * hypot (m.vx, m.vy));
   m.tol2 = tol * tol;
@@ -229,8 +229,8 @@ coast_or_reassociate (ct_target *tg, int i, const ct_observation *obs,
   /* A corner lost before it was ever followed has no last motion of its
    * own (the paper's v is undefined): it takes the target's. */
   if (!a->has_motion) {
-    a->vx = (float) m->vx;
-    a->vy = (float) m->vy;
+    a->vx = (float) m->vx - obs->camera.x;
+    a->vy = (float) m->vy - obs->camera.y;
   }
   const ct_klt_feature *s = NULL;
   if (a->lost_frames >= p->tra && !off_frame) {
@@ -243,12 +243,14 @@ coast_or_reassociate (ct_target *tg, int i, const ct_observation *obs,
   if (s != NULL) {
     a->feature = s->id;
     a->lost_frames = 0;
-    a->vx = s->dx;
-    a->vy = s->dy;
+    a->vx = s->dx - obs->camera.x;
+    a->vy = s->dy - obs->camera.y;
     a->has_motion = s->status == CT_FEATURE_TRACKED;
     set_proposal (&tg->proposal[i], CT_MODE_REASSOCIATED, s->x, s->y, var);
   } else {
-    set_proposal (&tg->proposal[i], CT_MODE_AR2, a->vx, a->vy, 2 * var);
+    /* Its own last motion, and the camera's of this frame. */
+    set_proposal (&tg->proposal[i], CT_MODE_AR2, a->vx + obs->camera.x,
+        a->vy + obs->camera.y, 2 * var);
   }
 }
 
@@ -273,8 +275,8 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
        * its last motion. */
       a->feature = 0;
       a->lost_frames++;
-      set_proposal (&tg->proposal[i], CT_MODE_OCCLUDED, a->vx, a->vy,
-          2 * var);
+      set_proposal (&tg->proposal[i], CT_MODE_OCCLUDED,
+          a->vx + obs->camera.x, a->vy + obs->camera.y, 2 * var);
       continue;
     }
     /* A feature that moves unlike the rest of the target (three or more
@@ -282,8 +284,8 @@ ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,
      * KLT failure for eq. 5. */
     bool agrees = f && (m.followed < 3 || moves_like (f, &m));
     if (f && f->status == CT_FEATURE_TRACKED && agrees) {
-      a->vx = f->dx;
-      a->vy = f->dy;
+      a->vx = f->dx - obs->camera.x;
+      a->vy = f->dy - obs->camera.y;
       a->has_motion = true;
       a->lost_frames = 0;
       set_proposal (&tg->proposal[i], CT_MODE_KLT, f->dx, f->dy, var);

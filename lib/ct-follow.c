@@ -47,7 +47,7 @@ ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
 }
 
 int
-ct_target_follow_box (ct_target *tg, const ct_params *p)
+ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera)
 {
   int n = p->n_corners, followed = 0;
   /* The others are extrapolated (AR), jumped (re-associated) or hidden. */
@@ -56,12 +56,12 @@ ct_target_follow_box (ct_target *tg, const ct_params *p)
   if (followed >= CT_BOX_MIN_FOLLOWED) {
     ct_box b = ct_box_follow (tg->box, tg->prev, tg->est, tg->followed, n,
         (float) p->scale_gain);
-    tg->box_vx = (b.x + b.w / 2) - (tg->box.x + tg->box.w / 2);
-    tg->box_vy = (b.y + b.h / 2) - (tg->box.y + tg->box.h / 2);
+    tg->box_vx = (b.x + b.w / 2) - (tg->box.x + tg->box.w / 2) - camera.x;
+    tg->box_vy = (b.y + b.h / 2) - (tg->box.y + tg->box.h / 2) - camera.y;
     tg->box = b;
   } else {
-    tg->box.x += tg->box_vx;
-    tg->box.y += tg->box_vy;
+    tg->box.x += tg->box_vx + camera.x;
+    tg->box.y += tg->box_vy + camera.y;
   }
   return followed;
 }

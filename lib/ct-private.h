@@ -235,7 +235,8 @@ bool ct_prior_inside (const ct_pt *prev, const ct_pt *cur,
 typedef struct {
   uint32_t feature;  /* associated KLT feature id, 0 for none */
   int lost_frames;   /* k - k_lost: frames without an associated feature */
-  float vx, vy;      /* last KLT displacement, v_{k-1}(i) T of eq. 5 */
+  float vx, vy;      /* last KLT displacement, v_{k-1}(i) T of eq. 5, less
+                      * the camera's motion then: the corner's own */
   bool has_motion;   /* vx, vy were measured (the corner was followed) */
 } ct_corner_assoc;
 
@@ -278,7 +279,8 @@ typedef struct {
   float *model;      /* 512: the whole box's colour, for the box search */
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
 
-  float box_vx, box_vy; /* the box's last measured motion, px per frame */
+  float box_vx, box_vy; /* the box's last measured motion, px per frame,
+                         * less the camera's */
   float confidence;
   ct_track_state state;
   int age, since_confident, lost_streak;
@@ -293,7 +295,21 @@ typedef struct {
   const ct_frame *frame;
   ct_binmap *map;              /* filled on demand from frame */
   int width, height;
+  ct_pt camera;                /* the camera's motion this frame, px
+                                * (ct_camera_motion); 0 when it is off */
 } ct_observation;
+
+/* Fewer tracked features than this outside every target and the camera's
+ * motion is taken as none: the figure/ground test's own minimum. */
+#define CT_CAMERA_MIN_FEATURES 3
+
+/* The camera's motion this frame: the median displacement of the tracked
+ * features outside every box of boxes (the background around the targets,
+ * where KLT detects), by component; a robust fit of a translation, the
+ * motion a shaking or panning camera adds to every target. scratch holds
+ * 2 * n_feats floats. */
+ct_pt ct_camera_motion (const ct_klt_feature *feats, int n_feats,
+    const ct_box *boxes, int n_boxes, float *scratch);
 
 /* Everything a target step needs besides itself; scratch is the thread's. */
 typedef struct {
@@ -377,7 +393,7 @@ ct_box ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
 /* The target's box after its particle step: it follows the corners KLT
  * followed (tg->followed), or coasts on its last velocity when fewer than
  * CT_BOX_MIN_FOLLOWED were. Returns how many were followed. */
-int ct_target_follow_box (ct_target *tg, const ct_params *p);
+int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
 
 /* Fewer corners than this followed by KLT and the box coasts on its own last
  * velocity instead (an AR(2) on the box, as eq. 5 does for one corner). */

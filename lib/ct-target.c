@@ -212,7 +212,7 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
       tg->ref, ctx->hist, NULL);
   update_reference (tg, obs, n, h);
 
-  int followed = ct_target_follow_box (tg, p);
+  int followed = ct_target_follow_box (tg, p, obs->camera);
   ct_target_search_box (tg, obs, ctx, followed);
   update_state (tg, obs, ctx, colour);
 }

@@ -36,6 +36,7 @@ threads_dep = dependency('threads')
 ct_sources = files(
   'ct-associate.c',
   'ct-box.c',
+  'ct-camera.c',
   'ct-colour.c',
   'ct-colour-search.c',
   'ct-error.c',

@@ -135,6 +135,7 @@ enum
   PROP_SCALE_GAIN,
   PROP_DUPLICATE_IOU,
   PROP_N_THREADS,
+  PROP_CAMERA_MOTION,
   PROP_TARGETS,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
@@ -661,6 +662,7 @@ static const struct
   {PROP_SCALE_GAIN, "scale_gain"},
   {PROP_DUPLICATE_IOU, "duplicate_iou"},
   {PROP_N_THREADS, "n_threads"},
+  {PROP_CAMERA_MOTION, "camera_motion"},
 };
 
 static const ct_param_range *
@@ -1014,6 +1016,18 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
   g_object_class_install_property (gobject_class, PROP_MAX_TARGETS,
       tracker_pspec (PROP_MAX_TARGETS, "max-targets", "Maximum targets",
           "Targets followed at once at most (applies at start)"));
+  /**
+   * GstCornerTrack:camera-motion:
+   *
+   * Not in the paper: a corner whose feature is lost moves by its own last
+   * motion plus the camera's in this frame (the median motion of the
+   * tracked features outside every target), and so does a coasting box; off,
+   * eq. 5 as the paper writes it.
+   */
+  g_object_class_install_property (gobject_class, PROP_CAMERA_MOTION,
+      g_param_spec_boolean ("camera-motion", "Camera motion",
+          "Add the camera's motion to lost corners and coasting boxes "
+          "(applies at start)", def.camera_motion, TRACKER_FLAGS));
   /**
    * GstCornerTrack:n-threads:
    *

@@ -64,7 +64,7 @@ feat (uint32_t id, float x, float y, float dx, float dy, ct_feature_status s)
 static ct_observation
 observe (const ct_klt_feature *f, int n)
 {
-  ct_observation obs = { f, n, NULL, NULL, 640, 480 };
+  ct_observation obs = { f, n, NULL, NULL, 640, 480, { 0.0f, 0.0f } };
   return obs;
 }
 
@@ -291,6 +291,56 @@ START_TEST (test_figure_over_ground)
 }
 END_TEST
 
+START_TEST (test_camera_motion)
+{
+  /* The median motion of the tracked features outside every box: those
+   * inside, lost ones and a minority of outliers do not move it. */
+  ct_klt_feature f[8];
+  f[0] = feat (1, 10, 10, 3.0f, -1.0f, CT_FEATURE_TRACKED);
+  f[1] = feat (2, 20, 10, 3.2f, -1.1f, CT_FEATURE_TRACKED);
+  f[2] = feat (3, 30, 10, 2.9f, -0.9f, CT_FEATURE_TRACKED);
+  f[3] = feat (4, 40, 10, -9.0f, 7.0f, CT_FEATURE_TRACKED); /* outlier */
+  f[4] = feat (5, 50, 10, 3.1f, -1.0f, CT_FEATURE_TRACKED);
+  f[5] = feat (6, 100, 100, 8.0f, 8.0f, CT_FEATURE_TRACKED); /* in a box */
+  f[6] = feat (7, 105, 100, 8.0f, 8.0f, CT_FEATURE_TRACKED);
+  f[7] = feat (8, 60, 10, 0.0f, 0.0f, CT_FEATURE_LOST);
+  ct_box box = { 90, 90, 40, 40 };
+  float scratch[16];
+  ct_pt m = ct_camera_motion (f, 8, &box, 1, scratch);
+  ck_assert_float_eq_tol (m.x, 3.05f, 0.06f);
+  ck_assert_float_eq_tol (m.y, -1.0f, 0.01f);
+  /* Fewer than CT_CAMERA_MIN_FEATURES outside: no motion. */
+  ct_box all = { 0, 0, 200, 200 };
+  m = ct_camera_motion (f, 8, &all, 1, scratch);
+  ck_assert_float_eq (m.x, 0.0f);
+  ck_assert_float_eq (m.y, 0.0f);
+}
+END_TEST
+
+START_TEST (test_lost_corner_moves_with_camera)
+{
+  /* The camera pans by (3, 1) px; corner 0's feature is lost after it moved
+   * by 2 px of its own. Its AR(2) proposal is its own motion plus the
+   * camera's; the followed corners store their own motion. */
+  ct_klt_feature f[4];
+  f[0] = feat (10, tg.est[0].x, tg.est[0].y, 0, 0, CT_FEATURE_LOST);
+  for (int i = 1; i < 4; i++)
+    f[i] = feat (10 + i, tg.est[i].x + 5, tg.est[i].y + 1, 5, 1,
+        CT_FEATURE_TRACKED);
+  ct_observation obs = observe (f, 4);
+  obs.camera.x = 3.0f;
+  obs.camera.y = 1.0f;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
+  ck_assert_float_eq (tg.proposal[0].mx, 5.0f);
+  ck_assert_float_eq (tg.proposal[0].my, 1.0f);
+  ck_assert_int_eq (tg.proposal[1].mode, CT_MODE_KLT);
+  ck_assert_float_eq (tg.proposal[1].mx, 5.0f);
+  ck_assert_float_eq (tg.assoc[1].vx, 2.0f);
+  ck_assert_float_eq (tg.assoc[1].vy, 0.0f);
+}
+END_TEST
+
 static Suite *
 proposal_suite (void)
 {
@@ -307,6 +357,8 @@ proposal_suite (void)
   tcase_add_test (tc, test_tolerance_grows_with_speed);
   tcase_add_test (tc, test_corner_without_history_takes_target_motion);
   tcase_add_test (tc, test_figure_over_ground);
+  tcase_add_test (tc, test_camera_motion);
+  tcase_add_test (tc, test_lost_corner_moves_with_camera);
   suite_add_tcase (s, tc);
   return s;
 }
