@@ -296,20 +296,20 @@ typedef struct {
   ct_binmap *map;              /* filled on demand from frame */
   int width, height;
   ct_pt camera;                /* the camera's motion this frame, px
-                                * (ct_camera_motion); 0 when it is off */
+                                * (ct_camera_refine); 0 when off */
 } ct_observation;
 
-/* Fewer tracked features than this outside every target and the camera's
- * motion is taken as none: the figure/ground test's own minimum. */
+/* Fewer features than this share the image's motion and its coarse
+ * estimate stands alone: the figure/ground test's own minimum. */
 #define CT_CAMERA_MIN_FEATURES 3
 
-/* The camera's motion this frame: the median displacement of the tracked
- * features outside every box of boxes (the background around the targets,
- * where KLT detects), by component; a robust fit of a translation, the
- * motion a shaking or panning camera adds to every target. scratch holds
- * 2 * n_feats floats. */
-ct_pt ct_camera_motion (const ct_klt_feature *feats, int n_feats,
-    const ct_box *boxes, int n_boxes, float *scratch);
+/* The camera's motion: the median displacement of the tracked features
+ * whose motion lies within tolerance px of coarse, the phase correlation's
+ * estimate (ct_klt_global_motion), which picks the motion most of the image
+ * shares but is good to a coarse pixel only. scratch holds 2 * n_feats
+ * floats. */
+ct_pt ct_camera_refine (const ct_klt_feature *feats, int n_feats,
+    ct_pt coarse, float tolerance, float *scratch);
 
 /* Everything a target step needs besides itself; scratch is the thread's. */
 typedef struct {

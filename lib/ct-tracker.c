@@ -50,9 +50,8 @@ struct ct_tracker {
   /* Per-frame scratch, sized at creation. */
   ct_box *regions;
   ct_box *boxes;        /* every slot's box before this frame's step */
-  ct_box *live_boxes;   /* the boxes of the targets that are not free */
-  float *motion_scratch; /* 2 * 2 * max_features: ct_camera_motion's */
   int *stepped;         /* the slots stepped in parallel this frame */
+  float *motion_scratch; /* 4 * max_features: ct_camera_refine's */
 };
 
 static double
@@ -128,12 +127,12 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
   t->regions = calloc (nt, sizeof *t->regions);
   t->boxes = calloc (nt, sizeof *t->boxes);
   t->stepped = calloc (nt, sizeof *t->stepped);
-  t->live_boxes = calloc (nt, sizeof *t->live_boxes);
   t->motion_scratch = calloc (4 * (size_t) p->klt.max_features,
       sizeof *t->motion_scratch);
+
   t->pool = ct_pool_new (pool_threads (p));
   bool ok = t->targets && t->tracks && t->dropped && t->regions && t->boxes
-      && t->stepped && t->live_boxes && t->motion_scratch && t->pool;
+      && t->stepped && t->motion_scratch && t->pool;
   if (ok) {
     int nw = ct_pool_size (t->pool);
     t->workers = calloc ((size_t) nw, sizeof *t->workers);
@@ -170,8 +169,8 @@ ct_tracker_free (ct_tracker *t)
   free (t->regions);
   free (t->boxes);
   free (t->stepped);
-  free (t->live_boxes);
   free (t->motion_scratch);
+
   ct_binmap_release (&t->map);
   free (t);
 }
@@ -463,7 +462,6 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
     t->boxes[i] = tg->box;
     if (tg->phase == CT_TARGET_FREE)
       continue;
-    t->live_boxes[n_regions] = tg->box;
     t->regions[n_regions++] = ct_box_grow (tg->box, margin);
   }
   if (n_regions == 0) {
@@ -485,9 +483,17 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
   ct_observation obs = { NULL, 0, colour, &t->map, colour->width,
     colour->height, { 0.0f, 0.0f } };
   obs.feats = ct_klt_features (t->klt, &obs.n_feats);
-  if (t->p.camera_motion)
-    obs.camera = ct_camera_motion (obs.feats, obs.n_feats, t->live_boxes,
-        n_regions, t->motion_scratch);
+  if (t->p.camera_motion) {
+    double cx, cy;
+    st = ct_klt_global_motion (t->klt, &cx, &cy, NULL, err);
+    if (st != CT_OK)
+      return st;
+    ct_pt coarse = { (float) cx, (float) cy };
+    /* One pixel of the level the correlation ran on. */
+    float tolerance = (float) (1 << ct_klt_global_level (t->klt));
+    obs.camera = ct_camera_refine (obs.feats, obs.n_feats, coarse,
+        tolerance, t->motion_scratch);
+  }
   int n_stepped = start_and_choose (t, &obs);
   frame_job job = { t, &obs };
   ct_pool_run (t->pool, n_stepped, step_target, &job);

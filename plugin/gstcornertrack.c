@@ -1020,9 +1020,9 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * GstCornerTrack:camera-motion:
    *
    * Not in the paper: a corner whose feature is lost moves by its own last
-   * motion plus the camera's in this frame (the median motion of the
-   * tracked features outside every target), and so does a coasting box; off,
-   * eq. 5 as the paper writes it.
+   * motion plus the camera's in this frame (the image's dominant motion, by
+   * phase correlation, refined on the features that share it), and so does
+   * a coasting box; off, eq. 5 as the paper writes it.
    */
   g_object_class_install_property (gobject_class, PROP_CAMERA_MOTION,
       g_param_spec_boolean ("camera-motion", "Camera motion",

@@ -105,6 +105,36 @@ START_TEST (test_subpixel_shift)
 }
 END_TEST
 
+START_TEST (test_global_motion)
+{
+  /* The whole image shifts by (6.4, -3.2) px: the phase correlation finds
+   * it within one pixel of the coarse level it works on (4 px here; 0.9 px
+   * off, measured); a single frame has no motion yet. */
+  static uint8_t a[W * H], b[W * H];
+  shift s0 = { 0, 0 }, s1 = { 6.4f, -3.2f };
+  render (a, W, warp_shift, &s0);
+  render (b, W, warp_shift, &s1);
+  ct_klt *klt = new_klt ();
+  double dx, dy, response;
+  process (klt, a, W);
+  ck_assert_int_eq (ct_klt_global_motion (klt, &dx, &dy, &response, NULL),
+      CT_OK);
+  ck_assert (dx == 0.0 && dy == 0.0 && response == 0.0);
+  process (klt, b, W);
+  ck_assert_int_eq (ct_klt_global_motion (klt, &dx, &dy, &response, NULL),
+      CT_OK);
+  printf ("global %f %f %f\n", dx, dy, response);
+  printf ("global %f %f %f\n", dx, dy, response);
+  ck_assert_double_le (fabs (dx - 6.4), 4.0);
+  ck_assert_double_le (fabs (dy + 3.2), 4.0);
+  ck_assert_int_eq (ct_klt_global_level (klt), 2);
+  ck_assert_double_gt (response, 0.1);
+  ck_assert_int_eq (ct_klt_global_motion (NULL, &dx, &dy, NULL, NULL),
+      CT_ERR_INVALID);
+  ct_klt_free (klt);
+}
+END_TEST
+
 START_TEST (test_rotation)
 {
   static uint8_t a[W * H], b[W * H];
@@ -333,6 +363,7 @@ klt_suite (void)
   Suite *s = suite_create ("klt");
   TCase *motion = tcase_create ("motion");
   tcase_add_test (motion, test_subpixel_shift);
+  tcase_add_test (motion, test_global_motion);
   tcase_add_test (motion, test_rotation);
   tcase_add_test (motion, test_ids_stable);
   suite_add_tcase (s, motion);

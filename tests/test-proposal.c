@@ -291,29 +291,27 @@ START_TEST (test_figure_over_ground)
 }
 END_TEST
 
-START_TEST (test_camera_motion)
+START_TEST (test_camera_refine)
 {
-  /* The median motion of the tracked features outside every box: those
-   * inside, lost ones and a minority of outliers do not move it. */
-  ct_klt_feature f[8];
-  f[0] = feat (1, 10, 10, 3.0f, -1.0f, CT_FEATURE_TRACKED);
-  f[1] = feat (2, 20, 10, 3.2f, -1.1f, CT_FEATURE_TRACKED);
-  f[2] = feat (3, 30, 10, 2.9f, -0.9f, CT_FEATURE_TRACKED);
-  f[3] = feat (4, 40, 10, -9.0f, 7.0f, CT_FEATURE_TRACKED); /* outlier */
-  f[4] = feat (5, 50, 10, 3.1f, -1.0f, CT_FEATURE_TRACKED);
-  f[5] = feat (6, 100, 100, 8.0f, 8.0f, CT_FEATURE_TRACKED); /* in a box */
-  f[6] = feat (7, 105, 100, 8.0f, 8.0f, CT_FEATURE_TRACKED);
-  f[7] = feat (8, 60, 10, 0.0f, 0.0f, CT_FEATURE_LOST);
-  ct_box box = { 90, 90, 40, 40 };
-  float scratch[16];
-  ct_pt m = ct_camera_motion (f, 8, &box, 1, scratch);
-  ck_assert_float_eq_tol (m.x, 3.05f, 0.06f);
-  ck_assert_float_eq_tol (m.y, -1.0f, 0.01f);
-  /* Fewer than CT_CAMERA_MIN_FEATURES outside: no motion. */
-  ct_box all = { 0, 0, 200, 200 };
-  m = ct_camera_motion (f, 8, &all, 1, scratch);
-  ck_assert_float_eq (m.x, 0.0f);
-  ck_assert_float_eq (m.y, 0.0f);
+  /* The coarse estimate (3, -1) picks the background's motion; the features
+   * within a tolerance of it refine it by their median, and a target's own
+   * features, lost ones and too few agreeing leave it alone. */
+  ct_klt_feature f[7];
+  f[0] = feat (1, 10, 10, 3.4f, -1.2f, CT_FEATURE_TRACKED);
+  f[1] = feat (2, 20, 10, 3.5f, -1.1f, CT_FEATURE_TRACKED);
+  f[2] = feat (3, 30, 10, 3.6f, -1.3f, CT_FEATURE_TRACKED);
+  f[3] = feat (4, 40, 10, -9.0f, 7.0f, CT_FEATURE_TRACKED);
+  f[4] = feat (5, 50, 10, -9.2f, 7.1f, CT_FEATURE_TRACKED);
+  f[5] = feat (6, 60, 10, 3.5f, -1.2f, CT_FEATURE_LOST);
+  f[6] = feat (7, 70, 10, 3.5f, -1.2f, CT_FEATURE_NEW);
+  float scratch[14];
+  ct_pt coarse = { 3.0f, -1.0f };
+  ct_pt m = ct_camera_refine (f, 7, coarse, 1.0f, scratch);
+  ck_assert_float_eq (m.x, 3.5f);
+  ck_assert_float_eq (m.y, -1.2f);
+  m = ct_camera_refine (f, 2, coarse, 1.0f, scratch);
+  ck_assert_float_eq (m.x, 3.0f);
+  ck_assert_float_eq (m.y, -1.0f);
 }
 END_TEST
 
@@ -357,7 +355,7 @@ proposal_suite (void)
   tcase_add_test (tc, test_tolerance_grows_with_speed);
   tcase_add_test (tc, test_corner_without_history_takes_target_motion);
   tcase_add_test (tc, test_figure_over_ground);
-  tcase_add_test (tc, test_camera_motion);
+  tcase_add_test (tc, test_camera_refine);
   tcase_add_test (tc, test_lost_corner_moves_with_camera);
   suite_add_tcase (s, tc);
   return s;

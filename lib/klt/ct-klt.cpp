@@ -30,6 +30,9 @@ struct ct_klt {
   std::vector<uchar> status, back_status;
   std::vector<float> residual, back_residual;
   std::vector<ct_klt_feature> feats, out;
+
+  /* The global motion's scratch: two coarse levels as float, the window. */
+  cv::Mat coarse_prev, coarse_cur, hann;
 };
 
 extern "C" void
@@ -338,6 +341,64 @@ ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
   } catch (...) {
     forget (klt);
     return ct_error_set (err, CT_ERR_INTERNAL, "klt: unknown failure");
+  }
+}
+
+/* The coarse level the global motion is measured on: a quarter of the size
+ * at most, where a DFT of a 768x576 frame costs a fraction of a
+ * millisecond. */
+static int
+coarse_level (const ct_klt *klt)
+{
+  return klt->params.pyramid_levels < 2 ? klt->params.pyramid_levels : 2;
+}
+
+extern "C" int
+ct_klt_global_level (const ct_klt *klt)
+{
+  return klt != NULL ? coarse_level (klt) : 0;
+}
+
+extern "C" ct_status
+ct_klt_global_motion (ct_klt *klt, double *dx, double *dy, double *response,
+    ct_error *err)
+{
+  if (klt == NULL || dx == NULL || dy == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "klt: NULL argument");
+  *dx = *dy = 0.0;
+  if (response != NULL)
+    *response = 0.0;
+  /* After ct_klt_process the current frame's pyramid is pyr_prev. */
+  int level = coarse_level (klt);
+  size_t at = 2 * (size_t) level; /* levels interleave with derivatives */
+  if (!klt->have_prev || klt->pyr_prev.size () <= at
+      || klt->pyr_cur.size () <= at)
+    return CT_OK;
+  try {
+    const cv::Mat &cur = klt->pyr_prev[at], &prev = klt->pyr_cur[at];
+    if (cur.size () != prev.size () || cur.cols < 8 || cur.rows < 8)
+      return CT_OK;
+    prev.convertTo (klt->coarse_prev, CV_32F);
+    cur.convertTo (klt->coarse_cur, CV_32F);
+    if (klt->hann.size () != cur.size ())
+      cv::createHanningWindow (klt->hann, cur.size (), CV_32F);
+    double r = 0.0;
+    cv::Point2d s = cv::phaseCorrelate (klt->coarse_prev, klt->coarse_cur,
+        klt->hann, &r);
+    double scale = (double) (1 << level);
+    if (std::isfinite (s.x) && std::isfinite (s.y)) {
+      *dx = s.x * scale;
+      *dy = s.y * scale;
+      if (response != NULL)
+        *response = r;
+    }
+    return CT_OK;
+  } catch (const cv::Exception &e) {
+    return ct_error_set (err, CT_ERR_INTERNAL, "klt: OpenCV: %s", e.what ());
+  } catch (const std::bad_alloc &) {
+    return ct_error_set (err, CT_ERR_NOMEM, "klt: out of memory");
+  } catch (...) {
+    return ct_error_set (err, CT_ERR_INTERNAL, "klt: global motion failed");
   }
 }
 

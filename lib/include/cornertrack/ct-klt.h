@@ -87,6 +87,20 @@ void ct_klt_reset (ct_klt *klt);
 ct_status ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
     const ct_box *regions, int n_regions, ct_error *err);
 
+/* The whole image's motion between the last two frames, px: the phase
+ * correlation (Kuglin and Hines, 1975) of pyramid level
+ * ct_klt_global_level, whose peak is the motion most of the image shares,
+ * the camera's when the targets cover less than half of it; good to about
+ * one pixel of that level. *response in [0, 1] is the peak's share of the
+ * correlation. Zero motion before a second frame. Deterministic: no random
+ * draw. */
+ct_status ct_klt_global_motion (ct_klt *klt, double *dx, double *dy,
+    double *response, ct_error *err);
+
+/* The pyramid level ct_klt_global_motion works on: 2 (a quarter of the
+ * size), or fewer when the pyramid has fewer. */
+int ct_klt_global_level (const ct_klt *klt);
+
 /* This frame's features, sorted by id: the live ones (tracked, new) and those
  * that became lost or out of bounds in this frame, reported once. The array
  * belongs to klt and stays valid until the next process or reset call. */

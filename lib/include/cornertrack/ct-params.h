@@ -80,14 +80,14 @@ typedef struct {
    * instead of holding the box still. 0: the median of all followed corners
    * (docs/evaluation.md). */
   int figure_ground;
-  /* Not in the paper. 1: the camera's motion in each frame (the median
-   * motion of the tracked features outside every target) is added to the
-   * AR(2) branch of eq. 5 and to a coasting box, whose own last motion
-   * excludes the camera's of its frame; a lost corner under a shaking or
-   * panning camera then moves with the image. 0, the default: eq. 5 as
-   * written, the last motion alone. Over six seeds 1 raised the mean
-   * success AUC but lost the ball of ball1 once, where the only features
-   * outside the target are those it left behind (docs/parameters.md). */
+  /* Not in the paper. 1: the camera's motion in each frame (the phase
+   * correlation of a coarse pyramid level, refined on the tracked features
+   * that share it) is added to the AR(2) branch of eq. 5 and to a coasting
+   * box, whose own last motion excludes the camera's of its frame; a lost
+   * corner under a shaking or panning camera then moves with the image.
+   * 0, the default: eq. 5 as written, the last motion alone. Over six
+   * seeds 1 raised the mean success AUC by 0.023 but lost the ball of ball1
+   * on one seed (docs/parameters.md). */
   int camera_motion;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
