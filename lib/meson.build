@@ -3,7 +3,8 @@ add_languages('cpp', native : false)
 cxx = meson.get_compiler('cpp')
 
 # Debian ships opencv4.pc only with the libopencv-dev metapackage, which pulls
-# in twenty modules we do not use; the three we need are found directly.
+# in twenty modules we do not use; the three we need are found directly
+# (video holds both the optical flow and the background subtractor).
 opencv_dep = dependency('opencv4', version : '>= 4.6', required : false)
 if not opencv_dep.found()
   opencv_inc = '/usr/include/opencv4'
@@ -22,6 +23,7 @@ endif
 ct_public_headers = files(
   'include/cornertrack/cornertrack.h',
   'include/cornertrack/ct-box.h',
+  'include/cornertrack/ct-detect.h',
   'include/cornertrack/ct-error.h',
   'include/cornertrack/ct-image.h',
   'include/cornertrack/ct-klt.h',
@@ -55,6 +57,7 @@ ct_sources = files(
   'ct-target.c',
   'ct-tracker.c',
   'klt/ct-klt.cpp',
+  'detect/ct-detect.cpp',
 )
 
 # Users of the library see the public headers only, both as

@@ -6,6 +6,7 @@
 #include <gst/gst.h>
 
 #include "gstcornertrack.h"
+#include "gstcornertrackdetect.h"
 #include "gstcornertrackoverlay.h"
 
 static gboolean
@@ -14,6 +15,7 @@ plugin_init (GstPlugin * plugin)
   gboolean ret = FALSE;
   ret |= GST_ELEMENT_REGISTER (cornertrack, plugin);
   ret |= GST_ELEMENT_REGISTER (cornertrackoverlay, plugin);
+  ret |= GST_ELEMENT_REGISTER (cornertrackdetect, plugin);
   return ret;
 }
 

@@ -5,6 +5,7 @@ scene_dep = declare_dependency(link_with : scene_lib,
   dependencies : [cornertrack_internal_dep])
 
 lib_tests = {
+  'detect' : ['test-detect.c'],
   'klt' : ['test-klt.c'],
   'math' : ['test-math.c'],
   'proposal' : ['test-proposal.c'],
@@ -46,6 +47,11 @@ gstcheck_dep = dependency('gstreamer-check-1.0', version : gst_req,
   required : false)
 if build_plugin and gstcheck_dep.found()
   test('element', executable('test-element', 'test-element.c',
+      dependencies : [scene_dep, gstcheck_dep, gstvideo_dep, libm]),
+    env : plugin_test_env, suite : 'plugin', depends : gstcornertrack,
+    timeout : 300)
+  test('detect-element', executable('test-detect-element',
+      'test-detect-element.c',
       dependencies : [scene_dep, gstcheck_dep, gstvideo_dep, libm]),
     env : plugin_test_env, suite : 'plugin', depends : gstcornertrack,
     timeout : 300)

@@ -9,5 +9,6 @@
 #include "ct-rng.h"
 #include "ct-tracker.h"
 #include "ct-klt.h"
+#include "ct-detect.h"
 
 #endif

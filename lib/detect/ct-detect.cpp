@@ -1,0 +1,217 @@
+/* Motion detection behind the C API of ct-detect.h: OpenCV's MOG2, the
+ * mask's morphology and its connected components. Every entry point catches
+ * every exception; OpenCV types never leave this file. */
+#include "ct-detect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/background_segm.hpp>
+
+#include "ct-error-private.h"
+
+struct ct_detector {
+  ct_detect_params params;
+  cv::Ptr<cv::BackgroundSubtractorMOG2> mog;
+  int width = 0, height = 0;
+  cv::Mat mask, labels, stats, centroids, open_kernel, close_kernel;
+  std::vector<ct_detection> objects;
+};
+
+extern "C" void
+ct_detect_params_init (ct_detect_params *p)
+{
+  p->history = 500;
+  p->var_threshold = 16.0;
+  p->learning_rate = -1.0;
+  p->detect_shadows = 1;
+  p->min_area = 100;
+  p->max_area = 1 << 30;
+  p->min_fill = 0.2;
+}
+
+extern "C" ct_status
+ct_detect_params_validate (const ct_detect_params *p, ct_error *err)
+{
+  if (p == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "detect: params is NULL");
+  if (p->history < 1 || p->history > 100000)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: history %d not in 1..100000", p->history);
+  if (!(p->var_threshold > 0.0 && p->var_threshold <= 10000.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: var_threshold %g not in (0, 10000]", p->var_threshold);
+  if (!(p->learning_rate == -1.0
+          || (p->learning_rate >= 0.0 && p->learning_rate <= 1.0)))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: learning_rate %g is neither -1 nor in [0, 1]",
+        p->learning_rate);
+  if (p->detect_shadows != 0 && p->detect_shadows != 1)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: detect_shadows %d is not 0 or 1", p->detect_shadows);
+  if (p->min_area < 1 || p->min_area > (1 << 30) || p->max_area < p->min_area
+      || p->max_area > (1 << 30))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: areas %d..%d not within 1..2^30 in order", p->min_area,
+        p->max_area);
+  if (!(p->min_fill >= 0.0 && p->min_fill <= 1.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: min_fill %g not in [0, 1]", p->min_fill);
+  return CT_OK;
+}
+
+static void
+start_model (ct_detector *d)
+{
+  d->mog = cv::createBackgroundSubtractorMOG2 (d->params.history,
+      d->params.var_threshold, d->params.detect_shadows != 0);
+}
+
+extern "C" ct_status
+ct_detector_new (const ct_detect_params *p, ct_detector **out, ct_error *err)
+{
+  if (out == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "detect: out is NULL");
+  *out = NULL;
+  ct_status st = ct_detect_params_validate (p, err);
+  if (st != CT_OK)
+    return st;
+  try {
+    ct_detector *d = new ct_detector ();
+    d->params = *p;
+    start_model (d);
+    /* Opening removes speckle a pixel or two wide; closing joins the parts
+     * of one walker that the background splits (legs, torso). */
+    d->open_kernel = cv::getStructuringElement (cv::MORPH_ELLIPSE,
+        cv::Size (3, 3));
+    d->close_kernel = cv::getStructuringElement (cv::MORPH_ELLIPSE,
+        cv::Size (9, 9));
+    *out = d;
+    return CT_OK;
+  } catch (const std::bad_alloc &) {
+    return ct_error_set (err, CT_ERR_NOMEM, "detect: out of memory");
+  } catch (...) {
+    return ct_error_set (err, CT_ERR_INTERNAL, "detect: creation failed");
+  }
+}
+
+extern "C" void
+ct_detector_free (ct_detector *d)
+{
+  try {
+    delete d;
+  } catch (...) {
+    /* A destructor that throws leaves nothing for the caller to do. */
+  }
+}
+
+extern "C" ct_status
+ct_detector_set_params (ct_detector *d, const ct_detect_params *p,
+    ct_error *err)
+{
+  if (d == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "detect: NULL detector");
+  ct_status st = ct_detect_params_validate (p, err);
+  if (st != CT_OK)
+    return st;
+  bool restart = p->history != d->params.history
+      || p->var_threshold != d->params.var_threshold
+      || p->detect_shadows != d->params.detect_shadows;
+  d->params = *p;
+  if (restart)
+    d->mog.release ();
+  return CT_OK;
+}
+
+extern "C" void
+ct_detector_reset (ct_detector *d)
+{
+  if (d == NULL)
+    return;
+  try {
+    start_model (d);
+  } catch (...) {
+    d->mog.release ();
+  }
+  d->objects.clear ();
+}
+
+/* The mask's connected components that pass the size and fill filters,
+ * largest first. */
+static void
+collect (ct_detector *d)
+{
+  const ct_detect_params &p = d->params;
+  int n = cv::connectedComponentsWithStats (d->mask, d->labels, d->stats,
+      d->centroids, 8, CV_32S);
+  d->objects.clear ();
+  for (int i = 1; i < n; i++) {
+    int area = d->stats.at<int> (i, cv::CC_STAT_AREA);
+    int w = d->stats.at<int> (i, cv::CC_STAT_WIDTH);
+    int h = d->stats.at<int> (i, cv::CC_STAT_HEIGHT);
+    if (area < p.min_area || area > p.max_area
+        || area < p.min_fill * (double) w * h)
+      continue;
+    ct_detection o;
+    o.box.x = (float) d->stats.at<int> (i, cv::CC_STAT_LEFT);
+    o.box.y = (float) d->stats.at<int> (i, cv::CC_STAT_TOP);
+    o.box.w = (float) w;
+    o.box.h = (float) h;
+    o.area = area;
+    d->objects.push_back (o);
+  }
+  std::stable_sort (d->objects.begin (), d->objects.end (),
+      [] (const ct_detection &a, const ct_detection &b) {
+        return a.area > b.area;
+      });
+}
+
+extern "C" ct_status
+ct_detector_process (ct_detector *d, const ct_gray_view *frame, ct_error *err)
+{
+  if (d == NULL || frame == NULL || frame->data == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "detect: NULL argument");
+  if (frame->width < 8 || frame->height < 8 || frame->stride < frame->width)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: frame %dx%d, stride %d", frame->width, frame->height,
+        frame->stride);
+  try {
+    if (d->mog.empty () || frame->width != d->width
+        || frame->height != d->height) {
+      start_model (d);
+      d->width = frame->width;
+      d->height = frame->height;
+    }
+    cv::Mat img (frame->height, frame->width, CV_8UC1,
+        const_cast<uint8_t *> (frame->data), (size_t) frame->stride);
+    d->mog->apply (img, d->mask, d->params.learning_rate);
+    /* MOG2 marks shadows 127 and foreground 255. */
+    cv::threshold (d->mask, d->mask, 200, 255, cv::THRESH_BINARY);
+    cv::morphologyEx (d->mask, d->mask, cv::MORPH_OPEN, d->open_kernel);
+    cv::morphologyEx (d->mask, d->mask, cv::MORPH_CLOSE, d->close_kernel);
+    collect (d);
+    return CT_OK;
+  } catch (const cv::Exception &e) {
+    d->objects.clear ();
+    return ct_error_set (err, CT_ERR_INTERNAL, "detect: OpenCV: %s",
+        e.what ());
+  } catch (const std::bad_alloc &) {
+    d->objects.clear ();
+    return ct_error_set (err, CT_ERR_NOMEM, "detect: out of memory");
+  } catch (...) {
+    d->objects.clear ();
+    return ct_error_set (err, CT_ERR_INTERNAL, "detect: unknown failure");
+  }
+}
+
+extern "C" const ct_detection *
+ct_detector_objects (const ct_detector *d, int *n)
+{
+  if (n != NULL)
+    *n = d != NULL ? (int) d->objects.size () : 0;
+  return d != NULL ? d->objects.data () : NULL;
+}

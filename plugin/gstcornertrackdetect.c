@@ -1,0 +1,453 @@
+/* GStreamer
+ * cornertrackdetect: moving objects in front of a static camera
+ *
+ * This library is free software; you can redistribute it and/or modify it
+ * under the terms of the GNU Library General Public License as published by
+ * the Free Software Foundation; either version 2 of the License, or (at your
+ * option) any later version.
+ */
+
+/**
+ * SECTION:element-cornertrackdetect
+ * @title: cornertrackdetect
+ * @see_also: cornertrack, cornertrackoverlay
+ *
+ * Finds the objects that move in front of a static camera and writes one
+ * #GstVideoRegionOfInterestMeta per object on the buffer, of type
+ * #GstCornerTrackDetect:roi-type, largest first. The picture passes
+ * unchanged.
+ *
+ * The background is OpenCV's Gaussian mixture (MOG2, Zivkovic 2004) of the
+ * luma plane: pixels it cannot explain are foreground, those it marks as
+ * shadow are dropped, the mask is opened (speckle) and closed (the parts of
+ * one walker), and its connected components are kept when their area lies
+ * between #GstCornerTrackDetect:min-area and #GstCornerTrackDetect:max-area
+ * and they fill at least #GstCornerTrackDetect:min-fill of their box. The
+ * model learns for about #GstCornerTrackDetect:history frames before an
+ * object that stops becomes background. A moving camera moves the whole
+ * background: use `cornertrack auto-init` there instead.
+ *
+ * Each buffer's objects are also posted, with #GstCornerTrackDetect:post-messages,
+ * as a `cornertrackdetect` element message: `boxes` (a string of
+ * `x,y,w,h` joined by `;`) and `timestamp`.
+ *
+ * ## Example launch line
+ * |[
+ * gst-launch-1.0 filesrc location=walkers.avi ! decodebin ! videoconvert ! \
+ *     cornertrackdetect ! cornertrackoverlay ! videoconvert ! autovideosink
+ * ]|
+ */
+
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+
+#include "gstcornertrackdetect.h"
+
+#include "ct-box.h"
+#include "ct-detect.h"
+#include "ct-tracker.h"
+#include "gstcornertrackformats.h"
+
+GST_DEBUG_CATEGORY_STATIC (gst_corner_track_detect_debug);
+#define GST_CAT_DEFAULT gst_corner_track_detect_debug
+
+#define DEFAULT_ROI_TYPE "motion"
+
+enum
+{
+  PROP_0,
+  PROP_HISTORY,
+  PROP_VAR_THRESHOLD,
+  PROP_LEARNING_RATE,
+  PROP_DETECT_SHADOWS,
+  PROP_MIN_AREA,
+  PROP_MAX_AREA,
+  PROP_MIN_FILL,
+  PROP_ROI_TYPE,
+  PROP_POST_MESSAGES,
+};
+
+struct _GstCornerTrackDetect
+{
+  GstVideoFilter parent;
+
+  /* Settings, under the object lock. */
+  ct_detect_params params;
+  gchar *roi_type;
+  gboolean post_messages;
+
+  /* Streaming thread only. */
+  ct_detector *detector;
+  ct_format format;
+  guint8 *gray;         /* luma of packed RGB frames */
+};
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
+
+#define gst_corner_track_detect_parent_class parent_class
+G_DEFINE_TYPE (GstCornerTrackDetect, gst_corner_track_detect,
+    GST_TYPE_VIDEO_FILTER);
+GST_ELEMENT_REGISTER_DEFINE (cornertrackdetect, "cornertrackdetect",
+    GST_RANK_NONE, GST_TYPE_CORNER_TRACK_DETECT);
+
+static gboolean
+gst_corner_track_detect_set_info (GstVideoFilter * filter, GstCaps * in,
+    GstVideoInfo * in_info, GstCaps * out, GstVideoInfo * out_info)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (filter);
+  if (!gst_corner_track_format (GST_VIDEO_INFO_FORMAT (in_info),
+          &self->format)) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT, ("Unsupported video format %s",
+            gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (in_info))),
+        (NULL));
+    return FALSE;
+  }
+  g_free (self->gray);
+  self->gray = g_malloc ((gsize) GST_VIDEO_INFO_WIDTH (in_info)
+      * GST_VIDEO_INFO_HEIGHT (in_info));
+  /* A new size starts a new background in the library. */
+  return TRUE;
+}
+
+static gboolean
+gst_corner_track_detect_start (GstBaseTransform * trans)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (trans);
+  GST_OBJECT_LOCK (self);
+  ct_detect_params p = self->params;
+  GST_OBJECT_UNLOCK (self);
+  ct_error err;
+  if (ct_detector_new (&p, &self->detector, &err) != CT_OK) {
+    GST_ELEMENT_ERROR (self, LIBRARY, INIT, ("Could not start the detector"),
+        ("%s", err.message));
+    return FALSE;
+  }
+  return TRUE;
+}
+
+static gboolean
+gst_corner_track_detect_stop (GstBaseTransform * trans)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (trans);
+  g_clear_pointer (&self->detector, ct_detector_free);
+  g_clear_pointer (&self->gray, g_free);
+  return TRUE;
+}
+
+static gboolean
+gst_corner_track_detect_sink_event (GstBaseTransform * trans,
+    GstEvent * event)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (trans);
+  /* After a seek the old background no longer fits the picture. */
+  if (GST_EVENT_TYPE (event) == GST_EVENT_FLUSH_STOP && self->detector)
+    ct_detector_reset (self->detector);
+  return GST_BASE_TRANSFORM_CLASS (parent_class)->sink_event (trans, event);
+}
+
+static void
+post_boxes (GstCornerTrackDetect * self, GstBuffer * buf,
+    const ct_detection * o, int n)
+{
+  GString *boxes = g_string_new (NULL);
+  for (int i = 0; i < n; i++)
+    g_string_append_printf (boxes, "%s%.0f,%.0f,%.0f,%.0f", i ? ";" : "",
+        o[i].box.x, o[i].box.y, o[i].box.w, o[i].box.h);
+  GstStructure *s = gst_structure_new ("cornertrackdetect",
+      "boxes", G_TYPE_STRING, boxes->str,
+      "timestamp", G_TYPE_UINT64, GST_BUFFER_PTS (buf), NULL);
+  g_string_free (boxes, TRUE);
+  gst_element_post_message (GST_ELEMENT (self),
+      gst_message_new_element (GST_OBJECT (self), s));
+}
+
+static GstFlowReturn
+gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
+    GstVideoFrame * vf)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (filter);
+  GST_OBJECT_LOCK (self);
+  ct_detect_params p = self->params;
+  gchar *roi_type = g_strdup (self->roi_type);
+  gboolean post = self->post_messages;
+  GST_OBJECT_UNLOCK (self);
+
+  ct_error err;
+  ct_frame f = gst_corner_track_frame_view (vf, self->format);
+  ct_gray_view g;
+  if (!ct_frame_gray_view (&f, &g)) {
+    ct_frame_to_gray (&f, self->gray, f.width, NULL);
+    ct_gray_view packed = { self->gray, f.width, f.height, f.width };
+    g = packed;
+  }
+  if (ct_detector_set_params (self->detector, &p, &err) != CT_OK
+      || ct_detector_process (self->detector, &g, &err) != CT_OK) {
+    g_free (roi_type);
+    GST_ELEMENT_ERROR (self, LIBRARY, FAILED, ("Motion detection failed"),
+        ("%s", err.message));
+    return GST_FLOW_ERROR;
+  }
+  int n;
+  const ct_detection *o = ct_detector_objects (self->detector, &n);
+  GQuark type = g_quark_from_string (roi_type);
+  for (int i = 0; i < n; i++) {
+    ct_rect r;
+    if (!ct_box_to_rect (&o[i].box, f.width, f.height, &r))
+      continue;
+    gst_buffer_add_video_region_of_interest_meta_id (vf->buffer, type, r.x,
+        r.y, r.w, r.h);
+  }
+  GST_LOG_OBJECT (self, "%d objects", n);
+  if (post)
+    post_boxes (self, vf->buffer, o, n);
+  g_free (roi_type);
+  return GST_FLOW_OK;
+}
+
+static void
+gst_corner_track_detect_set_property (GObject * object, guint prop_id,
+    const GValue * value, GParamSpec * pspec)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (object);
+  GST_OBJECT_LOCK (self);
+  ct_detect_params *p = &self->params;
+  switch (prop_id) {
+    case PROP_HISTORY:
+      p->history = g_value_get_int (value);
+      break;
+    case PROP_VAR_THRESHOLD:
+      p->var_threshold = g_value_get_double (value);
+      break;
+    case PROP_LEARNING_RATE:
+      p->learning_rate = g_value_get_double (value);
+      /* Below 0 means MOG2's own schedule, which the library spells -1. */
+      if (p->learning_rate < 0.0)
+        p->learning_rate = -1.0;
+      break;
+    case PROP_DETECT_SHADOWS:
+      p->detect_shadows = g_value_get_boolean (value);
+      break;
+    case PROP_MIN_AREA:
+      p->min_area = g_value_get_int (value);
+      break;
+    case PROP_MAX_AREA:
+      p->max_area = g_value_get_int (value);
+      break;
+    case PROP_MIN_FILL:
+      p->min_fill = g_value_get_double (value);
+      break;
+    case PROP_ROI_TYPE:
+      g_free (self->roi_type);
+      self->roi_type = g_value_dup_string (value);
+      if (self->roi_type == NULL || self->roi_type[0] == '\0') {
+        g_free (self->roi_type);
+        self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
+      }
+      break;
+    case PROP_POST_MESSAGES:
+      self->post_messages = g_value_get_boolean (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  /* max-area below min-area would stop every frame; the pair is kept in
+   * order by moving the other bound, as the last one set is the intent. */
+  if (prop_id == PROP_MIN_AREA && p->max_area < p->min_area)
+    p->max_area = p->min_area;
+  if (prop_id == PROP_MAX_AREA && p->min_area > p->max_area)
+    p->min_area = p->max_area;
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_corner_track_detect_get_property (GObject * object, guint prop_id,
+    GValue * value, GParamSpec * pspec)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (object);
+  GST_OBJECT_LOCK (self);
+  const ct_detect_params *p = &self->params;
+  switch (prop_id) {
+    case PROP_HISTORY:
+      g_value_set_int (value, p->history);
+      break;
+    case PROP_VAR_THRESHOLD:
+      g_value_set_double (value, p->var_threshold);
+      break;
+    case PROP_LEARNING_RATE:
+      g_value_set_double (value, p->learning_rate);
+      break;
+    case PROP_DETECT_SHADOWS:
+      g_value_set_boolean (value, p->detect_shadows);
+      break;
+    case PROP_MIN_AREA:
+      g_value_set_int (value, p->min_area);
+      break;
+    case PROP_MAX_AREA:
+      g_value_set_int (value, p->max_area);
+      break;
+    case PROP_MIN_FILL:
+      g_value_set_double (value, p->min_fill);
+      break;
+    case PROP_ROI_TYPE:
+      g_value_set_string (value, self->roi_type);
+      break;
+    case PROP_POST_MESSAGES:
+      g_value_set_boolean (value, self->post_messages);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+gst_corner_track_detect_finalize (GObject * object)
+{
+  GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (object);
+  ct_detector_free (self->detector);
+  g_free (self->gray);
+  g_free (self->roi_type);
+  G_OBJECT_CLASS (parent_class)->finalize (object);
+}
+
+#define DETECT_FLAGS \
+    (G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS | GST_PARAM_MUTABLE_PLAYING)
+
+static void
+gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
+  GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
+  ct_detect_params def;
+  ct_detect_params_init (&def);
+
+  gobject_class->set_property = gst_corner_track_detect_set_property;
+  gobject_class->get_property = gst_corner_track_detect_get_property;
+  gobject_class->finalize = gst_corner_track_detect_finalize;
+
+  /**
+   * GstCornerTrackDetect:history:
+   *
+   * Frames the background model spans; changing it while playing starts a
+   * new model.
+   */
+  g_object_class_install_property (gobject_class, PROP_HISTORY,
+      g_param_spec_int ("history", "History",
+          "Frames the background model spans (a change restarts it)", 1,
+          100000, def.history, DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:var-threshold:
+   *
+   * Squared Mahalanobis distance from the background above which a pixel
+   * is foreground: lower finds fainter objects and more noise. Changing it
+   * while playing starts a new model.
+   */
+  g_object_class_install_property (gobject_class, PROP_VAR_THRESHOLD,
+      g_param_spec_double ("var-threshold", "Variance threshold",
+          "Squared distance from the background for foreground "
+          "(a change restarts the model)", 1e-3, 10000.0, def.var_threshold,
+          DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:learning-rate:
+   *
+   * How fast the background follows the picture, 0 to 1; negative (the
+   * default) takes MOG2's own schedule, 1 / history.
+   */
+  g_object_class_install_property (gobject_class, PROP_LEARNING_RATE,
+      g_param_spec_double ("learning-rate", "Learning rate",
+          "How fast the background follows the picture; negative: "
+          "1 / history", -1.0, 1.0, def.learning_rate, DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:detect-shadows:
+   *
+   * Drop the pixels the model takes for shadows (darker background of the
+   * same colour) from the objects. Changing it while playing starts a new
+   * model.
+   */
+  g_object_class_install_property (gobject_class, PROP_DETECT_SHADOWS,
+      g_param_spec_boolean ("detect-shadows", "Detect shadows",
+          "Leave shadows out of the objects (a change restarts the model)",
+          def.detect_shadows, DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:min-area:
+   *
+   * Smallest object, in foreground pixels; setting it above
+   * #GstCornerTrackDetect:max-area raises that too.
+   */
+  g_object_class_install_property (gobject_class, PROP_MIN_AREA,
+      g_param_spec_int ("min-area", "Minimum area",
+          "Smallest object, foreground pixels", 1, 1 << 30, def.min_area,
+          DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:max-area:
+   *
+   * Largest object, in foreground pixels; setting it below
+   * #GstCornerTrackDetect:min-area lowers that too.
+   */
+  g_object_class_install_property (gobject_class, PROP_MAX_AREA,
+      g_param_spec_int ("max-area", "Maximum area",
+          "Largest object, foreground pixels", 1, 1 << 30, def.max_area,
+          DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:min-fill:
+   *
+   * Share of its box an object's foreground must fill: thin diagonal
+   * streaks (a swaying cable, a rain streak) fill little of theirs.
+   */
+  g_object_class_install_property (gobject_class, PROP_MIN_FILL,
+      g_param_spec_double ("min-fill", "Minimum fill",
+          "Share of its box an object must fill", 0.0, 1.0, def.min_fill,
+          DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:roi-type:
+   *
+   * The type of the region-of-interest meta written, the name
+   * `cornertrack detections=` reads.
+   */
+  g_object_class_install_property (gobject_class, PROP_ROI_TYPE,
+      g_param_spec_string ("roi-type", "ROI type",
+          "Type of the region-of-interest meta written", DEFAULT_ROI_TYPE,
+          DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:post-messages:
+   *
+   * Post a `cornertrackdetect` element message with each buffer's boxes.
+   */
+  g_object_class_install_property (gobject_class, PROP_POST_MESSAGES,
+      g_param_spec_boolean ("post-messages", "Post messages",
+          "Post the boxes of every buffer as an element message", FALSE,
+          DETECT_FLAGS));
+
+  gst_element_class_set_static_metadata (element_class,
+      "Motion detector", "Filter/Analyzer/Video",
+      "Finds moving objects in front of a static camera and writes them "
+      "as region-of-interest metadata", "cornertrack developers");
+  gst_element_class_add_static_pad_template (element_class, &sink_template);
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+
+  trans_class->start = GST_DEBUG_FUNCPTR (gst_corner_track_detect_start);
+  trans_class->stop = GST_DEBUG_FUNCPTR (gst_corner_track_detect_stop);
+  trans_class->sink_event =
+      GST_DEBUG_FUNCPTR (gst_corner_track_detect_sink_event);
+  filter_class->set_info = GST_DEBUG_FUNCPTR (gst_corner_track_detect_set_info);
+  filter_class->transform_frame_ip =
+      GST_DEBUG_FUNCPTR (gst_corner_track_detect_transform_frame_ip);
+
+  GST_DEBUG_CATEGORY_INIT (gst_corner_track_detect_debug, "cornertrackdetect",
+      0, "cornertrack motion detector");
+}
+
+static void
+gst_corner_track_detect_init (GstCornerTrackDetect * self)
+{
+  ct_detect_params_init (&self->params);
+  self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
+}

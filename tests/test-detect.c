@@ -1,0 +1,165 @@
+/* The motion detector on synthetic frames: a textured static background
+ * and a square moving over it. */
+#include <string.h>
+
+#include "ct-check.h"
+#include "ct-detect.h"
+#include "scene.h"
+
+#define W 320
+#define H 240
+
+static uint8_t img[W * H];
+
+/* The background, and when size > 0 a flat square of that side at (x, y). */
+static void
+render (int x, int y, int size)
+{
+  for (int v = 0; v < H; v++)
+    for (int u = 0; u < W; u++) {
+      float n = scene_noise (5, (float) u, (float) v, 9.0f);
+      bool in = size > 0 && u >= x && u < x + size && v >= y && v < y + size;
+      img[v * W + u] = in ? 235 : (uint8_t) (30.0f + 120.0f * n);
+    }
+}
+
+static ct_detector *
+detector (void)
+{
+  ct_detect_params p;
+  ct_detect_params_init (&p);
+  ct_detector *d = NULL;
+  ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
+  return d;
+}
+
+static int
+process (ct_detector *d)
+{
+  ct_gray_view g = { img, W, H, W };
+  ct_error err;
+  ck_assert_msg (ct_detector_process (d, &g, &err) == CT_OK, "%s",
+      err.message);
+  int n;
+  ct_detector_objects (d, &n);
+  return n;
+}
+
+START_TEST (test_moving_square_is_found)
+{
+  /* Early in its life MOG2 learns at 1 / frames seen: a model of 200
+   * frames takes 8 frames of a square in for 4% of its weight, too little
+   * to count as background. */
+  ct_detector *d = detector ();
+  for (int f = 0; f < 200; f++) {
+    render (0, 0, 0);
+    process (d);
+  }
+  /* Moving 5 px a frame: each pixel is covered for 8 frames. */
+  int found = 0;
+  for (int f = 0; f < 30; f++) {
+    int x = 20 + 5 * f, y = 90;
+    render (x, y, 40);
+    int n = process (d);
+    if (f < 5)
+      continue;
+    ck_assert_int_eq (n, 1);
+    const ct_detection *o = ct_detector_objects (d, &n);
+    ct_box truth = { (float) x, (float) y, 40, 40 };
+    ck_assert_float_ge (ct_box_iou (o[0].box, truth), 0.8f);
+    ck_assert_int_ge (o[0].area, 1200);
+    found++;
+  }
+  ck_assert_int_eq (found, 25);
+  ct_detector_free (d);
+}
+END_TEST
+
+START_TEST (test_static_scene_has_no_objects)
+{
+  ct_detector *d = detector ();
+  int n = 0;
+  for (int f = 0; f < 60; f++) {
+    render (0, 0, 0);
+    n = process (d);
+  }
+  ck_assert_int_eq (n, 0);
+  /* A square that stops is learnt into the background. */
+  ct_detect_params p;
+  ct_detect_params_init (&p);
+  for (int f = 0; f < 3 * p.history; f++) {
+    render (100, 100, 30);
+    n = process (d);
+  }
+  ck_assert_int_eq (n, 0);
+  ct_detector_free (d);
+}
+END_TEST
+
+START_TEST (test_small_and_thin_objects_are_dropped)
+{
+  ct_detector *d = detector ();
+  for (int f = 0; f < 40; f++) {
+    render (0, 0, 0);
+    process (d);
+  }
+  /* An 8x8 square: 64 px, under min_area. */
+  render (150, 100, 8);
+  ck_assert_int_eq (process (d), 0);
+  ct_detector_free (d);
+}
+END_TEST
+
+START_TEST (test_bad_params_and_input)
+{
+  ct_detect_params p;
+  ct_detect_params_init (&p);
+  ct_detector *d = NULL;
+  ct_error err;
+  ct_detect_params bad = p;
+  bad.history = 0;
+  ck_assert_int_eq (ct_detector_new (&bad, &d, &err), CT_ERR_INVALID);
+  ck_assert (strstr (err.message, "history") != NULL);
+  bad = p;
+  bad.learning_rate = 2.0;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad = p;
+  bad.max_area = bad.min_area - 1;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad = p;
+  bad.min_fill = -0.1;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  ck_assert_ptr_null (d);
+  ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
+  ct_gray_view tiny = { img, 4, 4, 4 };
+  ck_assert_int_eq (ct_detector_process (d, &tiny, NULL), CT_ERR_INVALID);
+  ck_assert_int_eq (ct_detector_process (d, NULL, NULL), CT_ERR_INVALID);
+  /* A size change starts a new model instead of failing. */
+  ct_gray_view small = { img, 160, 120, 160 };
+  ck_assert_int_eq (ct_detector_process (d, &small, NULL), CT_OK);
+  ct_gray_view full = { img, W, H, W };
+  ck_assert_int_eq (ct_detector_process (d, &full, NULL), CT_OK);
+  ct_detector_reset (d);
+  int n = -1;
+  ct_detector_objects (d, &n);
+  ck_assert_int_eq (n, 0);
+  ct_detector_free (d);
+  ct_detector_free (NULL);
+}
+END_TEST
+
+static Suite *
+detect_suite (void)
+{
+  Suite *s = suite_create ("detect");
+  TCase *tc = tcase_create ("detect");
+  tcase_set_timeout (tc, 120);
+  tcase_add_test (tc, test_moving_square_is_found);
+  tcase_add_test (tc, test_static_scene_has_no_objects);
+  tcase_add_test (tc, test_small_and_thin_objects_are_dropped);
+  tcase_add_test (tc, test_bad_params_and_input);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+CT_CHECK_MAIN (detect_suite)
