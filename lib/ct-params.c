@@ -38,6 +38,9 @@ ct_params_init (ct_params *p)
   p->confident_threshold = 0.4;
   p->region_margin = 16.0;
   p->n_threads = 0;
+  p->probation = 3;
+  p->detection_iou = 0.3;
+  p->detection_gain = 0.5;
   ct_klt_params_init (&p->klt);
 }
 
@@ -77,6 +80,9 @@ static const ct_param_range ranges[] = {
   DOUBLE_FIELD (confident_threshold, 0.0, 1.0),
   DOUBLE_FIELD (region_margin, 0.0, 1000.0),
   INT_FIELD (n_threads, 0, CT_MAX_THREADS),
+  INT_FIELD (probation, 1, 1000),
+  DOUBLE_FIELD (detection_iou, 1e-6, 1.0),
+  DOUBLE_FIELD (detection_gain, 0.0, 1.0),
   INT_FIELD (klt.max_features, CT_KLT_MAX_FEATURES_MIN,
       CT_KLT_MAX_FEATURES_MAX),
 };

@@ -286,6 +286,12 @@ typedef struct {
   int age, since_confident, lost_streak;
   bool duplicate;       /* on the same object as a better-matching target */
   int duplicate_streak;
+
+  /* Detections (ct-detections.c). */
+  bool tentative;    /* started by a detection, not yet confirmed: not
+                      * published */
+  int hits;          /* detections matched so far */
+  int misses;        /* detection frames since the last match */
 } ct_target;
 
 /* The frame as every target sees it in one step. */

@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "ct-detections.h"
 #include "ct-error-private.h"
 #include "ct-pool.h"
 #include "ct-sort.h"
@@ -52,6 +53,8 @@ struct ct_tracker {
   ct_box *boxes;        /* every slot's box before this frame's step */
   int *stepped;         /* the slots stepped in parallel this frame */
   float *motion_scratch; /* 4 * max_features: ct_camera_refine's */
+  ct_match_scratch match;
+  int n_ignored, first_ignored; /* the last frame's detections not taken */
 };
 
 static double
@@ -132,7 +135,8 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
 
   t->pool = ct_pool_new (pool_threads (p));
   bool ok = t->targets && t->tracks && t->dropped && t->regions && t->boxes
-      && t->stepped && t->motion_scratch && t->pool;
+      && t->stepped && t->motion_scratch && t->pool
+      && ct_match_scratch_alloc (&t->match, p->max_targets);
   if (ok) {
     int nw = ct_pool_size (t->pool);
     t->workers = calloc ((size_t) nw, sizeof *t->workers);
@@ -170,6 +174,7 @@ ct_tracker_free (ct_tracker *t)
   free (t->boxes);
   free (t->stepped);
   free (t->motion_scratch);
+  ct_match_scratch_release (&t->match);
 
   ct_binmap_release (&t->map);
   free (t);
@@ -216,6 +221,8 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   tg->age = tg->since_confident = tg->lost_streak = tg->resamples = 0;
   tg->duplicate = false;
   tg->duplicate_streak = 0;
+  tg->tentative = false;
+  tg->hits = tg->misses = 0;
   tg->confidence = 0.0f;
   tg->state = CT_TRACK_TRACKING;
   if (out_id != NULL)
@@ -268,7 +275,7 @@ publish (ct_tracker *t)
   int n = 0;
   for (int i = 0; i < t->p.max_targets; i++) {
     const ct_target *tg = &t->targets[i];
-    if (tg->phase != CT_TARGET_ACTIVE)
+    if (tg->phase != CT_TARGET_ACTIVE || tg->tentative)
       continue;
     ct_track tr = { tg->id, tg->box, t->p.n_corners, tg->published,
       tg->confidence, tg->state, tg->age, tg->since_confident };
@@ -355,6 +362,14 @@ ct_tracker_get_dropped (const ct_tracker *t, int *n_dropped)
   return t ? t->dropped : NULL;
 }
 
+int
+ct_tracker_ignored_detections (const ct_tracker *t, int *first)
+{
+  if (first != NULL)
+    *first = t && t->n_ignored > 0 ? t->first_ignored : -1;
+  return t ? t->n_ignored : 0;
+}
+
 ct_timing
 ct_tracker_get_timing (const ct_tracker *t)
 {
@@ -439,8 +454,8 @@ start_and_choose (ct_tracker *t, const ct_observation *obs)
   return n;
 }
 
-ct_status
-ct_tracker_process (ct_tracker *t, const ct_frame *colour,
+static ct_status
+check_frame (const ct_tracker *t, const ct_frame *colour,
     const ct_gray_view *gray, ct_error *err)
 {
   if (t == NULL || gray == NULL)
@@ -452,7 +467,73 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
     return ct_error_set (err, CT_ERR_INVALID,
         "process: gray %dx%d does not match colour %dx%d", gray->width,
         gray->height, colour->width, colour->height);
+  return CT_OK;
+}
+
+static ct_status process_frame (ct_tracker *t, const ct_frame *colour,
+    const ct_gray_view *gray, ct_error *err);
+
+ct_status
+ct_tracker_process (ct_tracker *t, const ct_frame *colour,
+    const ct_gray_view *gray, ct_error *err)
+{
+  ct_status st = check_frame (t, colour, gray, err);
+  if (st != CT_OK)
+    return st;
   t->n_dropped = 0;
+  t->n_ignored = 0;
+  return process_frame (t, colour, gray, err);
+}
+
+ct_status
+ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
+    const ct_gray_view *gray, const ct_box *detections, int n_detections,
+    ct_error *err)
+{
+  ct_status st = check_frame (t, colour, gray, err);
+  if (st != CT_OK)
+    return st;
+  if (n_detections > 0 && detections == NULL)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "process: %d detections and no array", n_detections);
+  for (int i = 0; i < n_detections; i++)
+    if (!ct_box_valid (&detections[i]))
+      return ct_error_set (err, CT_ERR_INVALID,
+          "process: detection %d is %gx%g at (%g, %g), not at least 1x1 px "
+          "within +-2^24 px", i, detections[i].w, detections[i].h,
+          detections[i].x, detections[i].y);
+  t->n_dropped = 0;
+  t->n_ignored = 0;
+  if (n_detections >= 0) {
+    int fresh = ct_match_detections (t->targets, t->p.max_targets, &t->p,
+        detections, n_detections, &t->match, t->dropped, &t->n_dropped);
+    int k = 0;
+    for (; k < fresh; k++) {
+      uint32_t id;
+      if (ct_tracker_add_target (t, &detections[t->match.match[k]], 0, &id,
+              NULL) != CT_OK)
+        break;
+      ct_target *tg = find_target (t, id);
+      tg->tentative = t->p.probation > 1;
+      tg->hits = 1;
+    }
+    /* A full tracker starts no more, and reads max_targets detections at
+     * most: the rest are counted for the caller to report. */
+    int read = n_detections < t->p.max_targets ? n_detections
+        : t->p.max_targets;
+    t->n_ignored = (fresh - k) + (n_detections - read);
+    t->first_ignored = k < fresh ? t->match.match[k] : read;
+  }
+  return process_frame (t, colour, gray, err);
+}
+
+/* One frame after its checks: the KLT pass, the targets' steps, duplicates
+ * and dropping. */
+static ct_status
+process_frame (ct_tracker *t, const ct_frame *colour,
+    const ct_gray_view *gray, ct_error *err)
+{
+  ct_status st;
   t->timing.klt_ms = t->timing.filter_ms = 0.0;
 
   int n_regions = 0;

@@ -27,9 +27,10 @@
  * duplicate-iou=1 scale-gain=1` comes closest to the paper's filter alone.
  *
  * Targets start from boxes: the #GstCornerTrack:targets property at start,
- * the #GstCornerTrack::add-target action signal at any time, or upstream
- * region-of-interest meta of the type #GstCornerTrack:init-from-meta names
- * (a detector element such as `facedetect` upstream drives the tracker).
+ * the #GstCornerTrack::add-target action signal at any time, or a
+ * detector's upstream region-of-interest meta of the type
+ * #GstCornerTrack:detections names (`cornertrackdetect` or `facedetect`
+ * upstream drives the tracker, and corrects it).
  * A track runs until it is lost for #GstCornerTrack:lost-timeout frames,
  * then #GstCornerTrack::target-dropped announces it.
  *
@@ -140,6 +141,10 @@ enum
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
   PROP_INIT_FROM_META,
+  PROP_DETECTIONS,
+  PROP_PROBATION,
+  PROP_DETECTION_IOU,
+  PROP_DETECTION_GAIN,
   PROP_STATS,
 };
 
@@ -172,6 +177,7 @@ struct _GstCornerTrack
   ct_rng rng;
   ct_tracker *tracker;
   GArray *initial;          /* boxes of `targets`, added at the first caps */
+  GArray *detections;       /* ct_box: this buffer's upstream meta */
   GArray *pending;          /* pending_box: added since the last frame; they
                              * start at the next one and cover upstream
                              * meta, and those added before the first caps
@@ -446,31 +452,13 @@ gst_corner_track_sink_event (GstBaseTransform * trans, GstEvent * event)
   return GST_BASE_TRANSFORM_CLASS (parent_class)->sink_event (trans, event);
 }
 
-/* A region is covered when a box already followed holds its centre or
- * overlaps it by a third, or a box waiting to start overlaps it so. */
-static gboolean
-covered (const ct_box * r, const ct_track * tracks, gint n,
-    const GArray * pending)
+/* The boxes of the upstream meta of type into self->detections; -1 when
+ * the buffer carries none (no detector output on this frame). */
+static gint
+collect_detections_locked (GstCornerTrack * self, GstBuffer * buf,
+    GQuark type)
 {
-  gfloat cx = r->x + r->w / 2, cy = r->y + r->h / 2;
-  for (gint k = 0; k < n; k++) {
-    const ct_box *b = &tracks[k].box;
-    if ((cx >= b->x && cx <= b->x + b->w && cy >= b->y && cy <= b->y + b->h)
-        || ct_box_iou (*r, *b) >= 1.0f / 3)
-      return TRUE;
-  }
-  for (guint k = 0; k < pending->len; k++)
-    if (ct_box_iou (*r, g_array_index (pending, pending_box, k).box)
-        >= 1.0f / 3)
-      return TRUE;
-  return FALSE;
-}
-
-static void
-start_from_meta_locked (GstCornerTrack * self, GstBuffer * buf, GQuark type)
-{
-  gint n;
-  const ct_track *tracks = ct_tracker_get_tracks (self->tracker, &n);
+  g_array_set_size (self->detections, 0);
   gpointer state = NULL;
   GstMeta *m;
   while ((m = gst_buffer_iterate_meta_filtered (buf, &state,
@@ -479,9 +467,9 @@ start_from_meta_locked (GstCornerTrack * self, GstBuffer * buf, GQuark type)
     if (roi->roi_type != type || roi->w == 0 || roi->h == 0)
       continue;
     ct_box b = { roi->x, roi->y, roi->w, roi->h };
-    if (!covered (&b, tracks, n, self->pending))
-      add_box_locked (self, &b, "upstream meta");
+    g_array_append_val (self->detections, b);
   }
+  return self->detections->len > 0 ? (gint) self->detections->len : -1;
 }
 
 /* The settings one buffer is tracked and published with, read once under
@@ -525,8 +513,8 @@ track_locked (GstCornerTrack * self, GstBuffer * buf, const GstVideoFrame * vf,
     ct_tracker_restart (self->tracker);
     self->restart = FALSE;
   }
-  if (fs->init_type != 0)
-    start_from_meta_locked (self, buf, fs->init_type);
+  gint n_detections = fs->init_type != 0
+      ? collect_detections_locked (self, buf, fs->init_type) : -1;
 
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
   ct_gray_view g;
@@ -535,7 +523,13 @@ track_locked (GstCornerTrack * self, GstBuffer * buf, const GstVideoFrame * vf,
     ct_gray_view packed = { self->gray, f.width, f.height, f.width };
     g = packed;
   }
-  ct_status st = ct_tracker_process (self->tracker, &f, &g, err);
+  const ct_box *dets = (const ct_box *) self->detections->data;
+  ct_status st = ct_tracker_process_detections (self->tracker, &f, &g, dets,
+      n_detections, err);
+  gint first, ignored = ct_tracker_ignored_detections (self->tracker, &first);
+  for (gint k = 0; k < ignored; k++)
+    refuse_locked (self, &dets[first], "upstream meta",
+        "max-targets tracks are live");
   g_array_set_size (self->pending, 0);
   if (st != CT_OK)
     return st;
@@ -663,6 +657,9 @@ static const struct
   {PROP_DUPLICATE_IOU, "duplicate_iou"},
   {PROP_N_THREADS, "n_threads"},
   {PROP_CAMERA_MOTION, "camera_motion"},
+  {PROP_PROBATION, "probation"},
+  {PROP_DETECTION_IOU, "detection_iou"},
+  {PROP_DETECTION_GAIN, "detection_gain"},
 };
 
 static const ct_param_range *
@@ -759,6 +756,7 @@ gst_corner_track_set_property (GObject * object, guint prop_id,
       self->post_messages = g_value_get_boolean (value);
       break;
     case PROP_INIT_FROM_META:
+    case PROP_DETECTIONS:
       g_free (self->init_from_meta);
       self->init_from_meta = g_value_dup_string (value);
       break;
@@ -801,6 +799,7 @@ gst_corner_track_get_property (GObject * object, guint prop_id,
       g_value_set_boolean (value, self->post_messages);
       break;
     case PROP_INIT_FROM_META:
+    case PROP_DETECTIONS:
       g_value_set_string (value, self->init_from_meta);
       break;
     default:
@@ -823,6 +822,7 @@ gst_corner_track_finalize (GObject * object)
   g_free (self->init_from_meta);
   g_free (self->first_refusal);
   g_array_free (self->pending, TRUE);
+  g_array_free (self->detections, TRUE);
   g_mutex_clear (&self->lock);
   G_OBJECT_CLASS (parent_class)->finalize (object);
 }
@@ -1101,19 +1101,67 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
           DEFAULT_POST_MESSAGES, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
           GST_PARAM_MUTABLE_PLAYING));
   /**
+   * GstCornerTrack:detections:
+   *
+   * The roi_type of the upstream region-of-interest meta that are a
+   * detector's output (`motion` from cornertrackdetect, `face` from
+   * facedetect). On a buffer that carries such meta, before tracking:
+   * detections are matched to tracks by the optimal assignment on IoU,
+   * gated at #GstCornerTrack:detection-iou; a matched track's box moves
+   * #GstCornerTrack:detection-gain of the way to its detection (its
+   * corners are drawn again inside it when their IoU is under 0.5); a
+   * detection that matches no track starts one, published once
+   * #GstCornerTrack:probation detections have matched it; a track that
+   * more than #GstCornerTrack:lost-timeout buffers with detections miss is
+   * dropped. A buffer without such meta is tracked only, so the detector
+   * may run on every k-th frame. Empty or NULL: off.
+   */
+  g_object_class_install_property (gobject_class, PROP_DETECTIONS,
+      g_param_spec_string ("detections", "Detections",
+          "roi_type of the upstream GstVideoRegionOfInterestMeta a detector "
+          "writes, matched to tracks and starting new ones (empty: off)",
+          DEFAULT_INIT_FROM_META, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS
+          | GST_PARAM_MUTABLE_PLAYING));
+  /**
    * GstCornerTrack:init-from-meta:
    *
-   * When set, every upstream region-of-interest meta of this roi_type that
-   * no live track covers (holds its centre, or overlaps it by a third)
-   * starts a track. Empty or NULL: off.
+   * The former name of #GstCornerTrack:detections, kept as an alias: both
+   * set the same value.
    */
   g_object_class_install_property (gobject_class, PROP_INIT_FROM_META,
       g_param_spec_string ("init-from-meta", "Start from meta",
-          "Start a track for every upstream GstVideoRegionOfInterestMeta of "
-          "this roi_type (e.g. \"face\" after facedetect) whose box no live "
-          "track covers (empty: off)", DEFAULT_INIT_FROM_META,
+          "Alias of detections", DEFAULT_INIT_FROM_META,
           G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
           GST_PARAM_MUTABLE_PLAYING));
+  /**
+   * GstCornerTrack:probation:
+   *
+   * Detections that must match a track started by #GstCornerTrack:detections
+   * before it is published, the first included: 1 publishes it at once.
+   */
+  g_object_class_install_property (gobject_class, PROP_PROBATION,
+      tracker_pspec (PROP_PROBATION, "probation", "Probation",
+          "Detections that confirm a new track before it is published "
+          "(applies at start)"));
+  /**
+   * GstCornerTrack:detection-iou:
+   *
+   * Smallest IoU between a track's box and a detection for the two to be
+   * matched.
+   */
+  g_object_class_install_property (gobject_class, PROP_DETECTION_IOU,
+      tracker_pspec (PROP_DETECTION_IOU, "detection-iou", "Detection IoU",
+          "Smallest IoU of a track and a detection that match "
+          "(applies at start)"));
+  /**
+   * GstCornerTrack:detection-gain:
+   *
+   * Share of the way a matched track's box moves towards its detection.
+   */
+  g_object_class_install_property (gobject_class, PROP_DETECTION_GAIN,
+      tracker_pspec (PROP_DETECTION_GAIN, "detection-gain", "Detection gain",
+          "Share of the way a track's box moves to its detection "
+          "(applies at start)"));
   /**
    * GstCornerTrack:stats:
    *
@@ -1204,6 +1252,7 @@ gst_corner_track_init (GstCornerTrack * self)
   self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
   self->post_messages = DEFAULT_POST_MESSAGES;
   self->pending = g_array_new (FALSE, FALSE, sizeof (pending_box));
+  self->detections = g_array_new (FALSE, FALSE, sizeof (ct_box));
   g_mutex_init (&self->lock);
   /* GstVideoFilter turns QoS on, which drops late buffers before they reach
    * us: a tracker must see every frame, and none may leave without meta. */

@@ -6,6 +6,7 @@ scene_dep = declare_dependency(link_with : scene_lib,
 
 lib_tests = {
   'detect' : ['test-detect.c'],
+  'detections' : ['test-detections.c'],
   'klt' : ['test-klt.c'],
   'math' : ['test-math.c'],
   'proposal' : ['test-proposal.c'],

@@ -519,7 +519,8 @@ GST_START_TEST (test_init_from_meta)
     scene_add_object (s, &objs[i]);
   ct_box start = scene_truth (s, 0, 0);
   gchar *t = targets_for (&start);
-  gchar *launch = g_strdup_printf ("cornertrack init-from-meta=face %s", t);
+  gchar *launch = g_strdup_printf ("cornertrack init-from-meta=face "
+      "probation=1 %s", t);
   GstHarness *h = gst_harness_new_parse (launch);
   g_free (launch);
   g_free (t);
@@ -543,6 +544,38 @@ GST_START_TEST (test_init_from_meta)
   /* One track for each object over all ten frames: none started twice. */
   fail_unless_equals_int (g_hash_table_size (ids), 3);
   g_hash_table_unref (ids);
+  gst_harness_teardown (h);
+  scene_free (s);
+}
+
+GST_END_TEST;
+
+GST_START_TEST (test_detections_probation)
+{
+  /* detections=motion with probation 3: an object detected on every frame
+   * is published from the third frame on, with one id; frames that carry
+   * no meta are tracked only and keep it. */
+  scene *s = one_object (W, H, 1.0f);
+  GstHarness *h = gst_harness_new_parse ("cornertrack detections=motion "
+      "probation=3");
+  set_caps (h, GST_VIDEO_FORMAT_RGB, W, H);
+  guint id = 0;
+  for (int f = 0; f < 12; f++) {
+    GstBuffer *in = scene_buffer (s, f, GST_VIDEO_FORMAT_RGB, W, H);
+    if (f < 6)
+      add_roi (in, "motion", scene_truth (s, 0, f));
+    GstBuffer *out = gst_harness_push_and_pull (h, in);
+    GList *metas = track_metas (out);
+    fail_unless_equals_int (g_list_length (metas), f >= 2 ? 1 : 0);
+    if (metas != NULL) {
+      GstVideoRegionOfInterestMeta *m = metas->data;
+      if (id == 0)
+        id = m->id;
+      fail_unless_equals_int (m->id, id);
+    }
+    g_list_free (metas);
+    gst_buffer_unref (out);
+  }
   gst_harness_teardown (h);
   scene_free (s);
 }
@@ -688,6 +721,7 @@ cornertrack_suite (void)
   tcase_add_test (tc, test_bad_targets);
   tcase_add_test (tc, test_box_outside_frame_warns);
   tcase_add_test (tc, test_init_from_meta);
+  tcase_add_test (tc, test_detections_probation);
   tcase_add_test (tc, test_overlay_draws);
   tcase_add_test (tc, test_unsupported_format);
   tcase_add_test (tc, test_properties);

@@ -167,6 +167,27 @@ else:
     rows_alike = outputs[0].count(b"\n")
     print(f"ok: {rows_alike} rows alike on 1, 2 and 4 threads")
 
+# With the detector: no --init, every frame feeds the background model and
+# --from limits the rows; the tracks keep their own ids.
+path = os.path.join(work, "detect.txt")
+rc, text = run("--input", clip, "--output", path, "--detect", "--from", "80",
+               "--to", "120", "--detect-prop", "min-area=150")
+expect("--detect without --init", rc, text, lambda c: c == 0, "frames")
+rows = [line.split(",") for line in open(path)] if rc == 0 else []
+if not rows or min(int(r[0]) for r in rows) < 80 \
+        or max(int(r[0]) for r in rows) > 120:
+    failures.append("detect rows")
+    print("FAIL: detect rows", rows[:3])
+else:
+    print(f"ok: {len(rows)} rows from the detector's tracks, frames 80-120")
+rc, text = run("--input", clip, "--output", path, "--detect-prop",
+               "min-area=150", "--init", mot)
+expect("--detect-prop without --detect", rc, text, lambda c: c > 0,
+       "needs --detect")
+rc, text = run("--input", clip, "--output", path, "--detect",
+               "--detect-prop", "min-area=-3")
+expect("bad detector property", rc, text, lambda c: c > 0, "min-area=-3")
+
 # Without the plugin: a message that says where to look.
 bare = dict(os.environ, GST_PLUGIN_PATH_1_0=work, GST_PLUGIN_PATH=work,
             GST_REGISTRY_1_0=os.path.join(work, "bare-registry.dat"))

@@ -19,10 +19,12 @@
 
 typedef struct
 {
-  GstElement *pipeline, *tracker;
+  GstElement *pipeline, *tracker, *detector;
   GArray *init;        /* ct_eval_init, by frame */
   guint next_init;
   GHashTable *ids;     /* track id -> the init file's id (any, 0 too) */
+  gboolean own_ids;    /* tracks the tool did not start keep their ids */
+  gboolean all_frames; /* the pipeline sees frames before --from too */
   int from, to;
   int frame;           /* 1-based index of the frame at the tracker's sink */
   int width, height;
@@ -70,7 +72,7 @@ on_sink_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
 {
   eval *ev = data;
   ev->frame++;
-  if (ev->frame < ev->from)
+  if (ev->frame < ev->from && !ev->all_frames)
     return GST_PAD_PROBE_DROP;
   if (ev->to > 0 && ev->frame > ev->to) {
     if (ev->frame == ev->to + 1)
@@ -118,6 +120,8 @@ on_src_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
   GstBuffer *buf = GST_PAD_PROBE_INFO_BUFFER (info);
   gpointer state = NULL;
   GstMeta *m;
+  if (ev->frame < ev->from)
+    return GST_PAD_PROBE_OK;
   while ((m = gst_buffer_iterate_meta_filtered (buf, &state,
               GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE)) != NULL) {
     GstVideoRegionOfInterestMeta *roi = (GstVideoRegionOfInterestMeta *) m;
@@ -128,10 +132,14 @@ on_src_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
     const gchar *st = gst_structure_get_string (p, "state");
     if (!ev->keep_lost && g_strcmp0 (st, "lost") == 0)
       continue;
+    /* Not found clears gt: tracks the tool did not start keep their id. */
     gpointer gt;
     if (!g_hash_table_lookup_extended (ev->ids, GINT_TO_POINTER (roi->id),
-            NULL, &gt))
-      continue;
+            NULL, &gt)) {
+      if (!ev->own_ids)
+        continue;
+      gt = GINT_TO_POINTER (roi->id);
+    }
     gdouble conf = 0;
     gst_structure_get_double (p, "confidence", &conf);
     if (fprintf (ev->out, "%d,%u,%u,%u,%u,%u,%.3f,-1,-1,-1\n", ev->frame,
@@ -338,11 +346,11 @@ add_sink (GstBin * bin, GstElement * tracker, const gchar * video,
 }
 
 /* source ! decodebin (or the decoder add_source chose) ! videoconvert !
- * cornertrack ! sink, built from objects so that no path is ever parsed as
- * a pipeline description. */
+ * [cornertrackdetect !] cornertrack ! sink, built from objects so that no
+ * path is ever parsed as a pipeline description. */
 static gboolean
 build_pipeline (eval * ev, const gchar * input, int first,
-    const gchar * video, GError ** error)
+    gboolean detect, const gchar * video, GError ** error)
 {
   ev->pipeline = gst_pipeline_new ("cornertrack-eval");
   GstBin *bin = GST_BIN (ev->pipeline);
@@ -368,12 +376,22 @@ build_pipeline (eval * ev, const gchar * input, int first,
     g_signal_connect (decode, "pad-added", G_CALLBACK (on_decoded_pad),
         convert);
   }
+  if (detect) {
+    ev->detector = make ("cornertrackdetect", error);
+    if (ev->detector == NULL)
+      return FALSE;
+    gst_bin_add (bin, gst_object_ref (ev->detector));
+    gst_element_link (convert, ev->detector);
+    convert = ev->detector;
+  }
   ev->tracker = make ("cornertrack", error);
   if (ev->tracker == NULL)
     return FALSE;
   /* The eval keeps its own reference, as gst_bin_get_by_name would. */
   gst_bin_add (bin, gst_object_ref (ev->tracker));
   gst_element_link (convert, ev->tracker);
+  if (detect)
+    g_object_set (ev->tracker, "detections", "motion", NULL);
   return add_sink (bin, ev->tracker, video, error);
 }
 
@@ -398,15 +416,16 @@ set_property (GstElement * element, const gchar * name, const gchar * text)
 }
 
 static gboolean
-set_properties (GstElement * tracker, gchar ** props)
+set_properties (GstElement * element, gchar ** props, const gchar * option)
 {
   for (int i = 0; props != NULL && props[i] != NULL; i++) {
     gchar **kv = g_strsplit (props[i], "=", 2);
-    gboolean ok = kv[1] != NULL && set_property (tracker, kv[0], kv[1]);
+    gboolean ok = kv[1] != NULL && set_property (element, kv[0], kv[1]);
     g_strfreev (kv);
     if (!ok) {
-      fprintf (stderr, "cornertrack-eval: --prop %s: no such cornertrack "
-          "property, no value, or a value outside its range\n", props[i]);
+      fprintf (stderr, "cornertrack-eval: %s %s: no such %s property, no "
+          "value, or a value outside its range\n", option, props[i],
+          GST_OBJECT_NAME (gst_element_get_factory (element)));
       return FALSE;
     }
   }
@@ -494,9 +513,9 @@ int
 main (int argc, char **argv)
 {
   gchar *input = NULL, *init_path = NULL, *output = NULL, *video = NULL;
-  gchar **props = NULL;
+  gchar **props = NULL, **detect_props = NULL;
   gint from = 1, to = 0;
-  gboolean keep_lost = FALSE, quiet = FALSE;
+  gboolean keep_lost = FALSE, quiet = FALSE, detect = FALSE;
   GOptionEntry entries[] = {
     {"input", 'i', 0, G_OPTION_ARG_FILENAME, &input,
         "Video file, or image pattern such as img/%04d.jpg", "PATH"},
@@ -510,6 +529,12 @@ main (int argc, char **argv)
         "A cornertrack property, e.g. --prop n-particles=100", "NAME=VALUE"},
     {"video", 0, 0, G_OPTION_ARG_FILENAME, &video,
         "Also write the annotated video (MS-MPEG4 in AVI)", "FILE"},
+    {"detect", 0, 0, G_OPTION_ARG_NONE, &detect,
+          "Start and correct tracks from cornertrackdetect (static camera); "
+          "--init is then optional", NULL},
+    {"detect-prop", 0, 0, G_OPTION_ARG_STRING_ARRAY, &detect_props,
+        "A cornertrackdetect property, e.g. --detect-prop min-area=200",
+        "NAME=VALUE"},
     {"keep-lost", 0, 0, G_OPTION_ARG_NONE, &keep_lost,
         "Also write rows for tracks in the lost state", NULL},
     {"quiet", 'q', 0, G_OPTION_ARG_NONE, &quiet, "Print only errors", NULL},
@@ -527,9 +552,13 @@ main (int argc, char **argv)
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
     goto out;
   }
-  if (input == NULL || init_path == NULL || output == NULL) {
-    fprintf (stderr, "cornertrack-eval: --input, --init and --output are "
-        "required (see --help)\n");
+  if (input == NULL || output == NULL || (init_path == NULL && !detect)) {
+    fprintf (stderr, "cornertrack-eval: --input, --output and --init (or "
+        "--detect) are required (see --help)\n");
+    goto out;
+  }
+  if (detect_props != NULL && !detect) {
+    fprintf (stderr, "cornertrack-eval: --detect-prop needs --detect\n");
     goto out;
   }
   if (from < 1 || (to > 0 && to < from)) {
@@ -540,20 +569,26 @@ main (int argc, char **argv)
   ev.from = from;
   ev.to = to;
   ev.keep_lost = keep_lost;
-  ev.init = ct_eval_read_init (init_path, from, to, &err);
+  /* With a detector the tracks are its own, and every frame from the first
+   * feeds the background model; --from limits the rows written. */
+  ev.own_ids = ev.all_frames = detect;
+  ev.init = init_path != NULL ? ct_eval_read_init (init_path, from, to, &err)
+      : g_array_new (FALSE, FALSE, sizeof (ct_eval_init));
   if (ev.init == NULL) {
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
     goto out;
   }
-  if (!build_pipeline (&ev, input, from, video, &err)) {
+  if (!build_pipeline (&ev, input, detect ? 1 : from, detect, video, &err)) {
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
     rc = 1;
     goto out;
   }
-  /* An image sequence starts at --from already. */
-  if (!g_file_test (input, G_FILE_TEST_IS_REGULAR))
+  /* An image sequence starts at --from already (at 1 with a detector). */
+  if (!g_file_test (input, G_FILE_TEST_IS_REGULAR) && !detect)
     ev.frame = from - 1;
-  if (!set_properties (ev.tracker, props))
+  if (!set_properties (ev.tracker, props, "--prop")
+      || (ev.detector && !set_properties (ev.detector, detect_props,
+              "--detect-prop")))
     goto out;
   ev.out = fopen (output, "w");
   if (ev.out == NULL) {
@@ -571,6 +606,8 @@ out:
     gst_element_set_state (ev.pipeline, GST_STATE_NULL);
   if (ev.tracker != NULL)
     gst_object_unref (ev.tracker);
+  if (ev.detector != NULL)
+    gst_object_unref (ev.detector);
   if (ev.pipeline != NULL)
     gst_object_unref (ev.pipeline);
   if (ev.loop != NULL)
@@ -581,6 +618,7 @@ out:
     g_array_free (ev.init, TRUE);
   g_clear_error (&err);
   g_strfreev (props);
+  g_strfreev (detect_props);
   g_free (input);
   g_free (init_path);
   g_free (output);

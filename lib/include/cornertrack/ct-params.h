@@ -144,6 +144,22 @@ typedef struct {
   /* New KLT features are searched only in target boxes grown by this margin,
    * px, so that detection cost follows the targets. [0, 1000]; 16. */
   double region_margin;
+  /* Detections (ct_tracker_process_detections), not in the paper. A new
+   * track is tentative, and not published, until this many detections in
+   * all have matched it, the one that started it included (SORT's min_hits,
+   * DeepStream's probation). 1..1000; 3. */
+  int probation;
+  /* A detection matches a track when the IoU of their boxes (the track's
+   * moved by its last motion) is at least this: SORT's gate. (0, 1]; 0.3. */
+  double detection_iou;
+  /* Share of the way a matched track's box moves towards its detection,
+   * position and size: 1 takes the detection's box, 0 ignores it. The
+   * detector's box is noisy and the corners' is late; half of each. [0, 1];
+   * 0.5. A match whose IoU is under 0.5, where the MOT measures stop
+   * counting the track as on its object, redraws the corners inside the
+   * detection instead. */
+  double detection_gain;
+
   /* Threads for the targets' filter steps, the caller's included; 0 takes
    * the machine's online cores. The tracks do not depend on it: each target
    * draws from its own random stream (ct-tracker.h). 0..64; 0. */

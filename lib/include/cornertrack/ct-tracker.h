@@ -115,6 +115,22 @@ ct_status ct_tracker_rescale (ct_tracker *t, double sx, double sy,
 ct_status ct_tracker_process (ct_tracker *t, const ct_frame *colour,
     const ct_gray_view *gray, ct_error *err);
 
+/* ct_tracker_process with the boxes a detector found in this frame.
+ * Before the filters run, each detection is matched to at most one live
+ * track by the optimal assignment on the IoU of their boxes (the track's
+ * moved by its last motion), gated at detection_iou. A matched track's box
+ * moves detection_gain of the way to its detection, or, under IoU 0.5, its
+ * corners are drawn again inside it. A detection that matches none starts
+ * a track, listed once probation detections have matched it; a tentative
+ * track that a detection frame misses is removed unlisted, and a listed one
+ * that more than lost_timeout detection frames miss is dropped.
+ * n_detections -1 means the detector did not run on this frame (the frame
+ * is tracked only, as by ct_tracker_process); 0 that it found nothing. At
+ * most max_targets detections are read. */
+ct_status ct_tracker_process_detections (ct_tracker *t,
+    const ct_frame *colour, const ct_gray_view *gray,
+    const ct_box *detections, int n_detections, ct_error *err);
+
 /* The targets after the last frame, in id order; owned by the tracker, valid
  * until the next call that changes it. Targets added since are not listed. */
 const ct_track *ct_tracker_get_tracks (const ct_tracker *t, int *n_tracks);
@@ -122,6 +138,11 @@ const ct_track *ct_tracker_get_tracks (const ct_tracker *t, int *n_tracks);
 /* The ids the last ct_tracker_process() dropped (lost too long), owned by the
  * tracker like the tracks. */
 const uint32_t *ct_tracker_get_dropped (const ct_tracker *t, int *n_dropped);
+
+/* How many of the last frame's detections neither matched a track nor
+ * started one (the tracker was full, or they were beyond max_targets);
+ * *first, when not NULL, is the index of the first of them (-1: none). */
+int ct_tracker_ignored_detections (const ct_tracker *t, int *first);
 
 /* Number of targets, pending ones included. */
 int ct_tracker_n_targets (const ct_tracker *t);

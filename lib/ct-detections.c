@@ -1,0 +1,119 @@
+/* Detections from a detector, matched to the live targets: the optimal
+ * assignment on the IoU of their boxes, SORT's gate, a gain towards the
+ * detection, probation for the tracks detections start, and loss for those
+ * no detection confirms any more. */
+#include "ct-detections.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+bool
+ct_match_scratch_alloc (ct_match_scratch *s, int max_targets)
+{
+  int k = 2 * max_targets;
+  memset (s, 0, sizeof *s);
+  s->size = k;
+  s->cost = calloc ((size_t) k * k, sizeof *s->cost);
+  s->rows = calloc ((size_t) k, sizeof *s->rows);
+  s->match = calloc ((size_t) k, sizeof *s->match);
+  s->taken = calloc ((size_t) k, sizeof *s->taken);
+  return s->cost && s->rows && s->match && s->taken
+      && ct_assign_scratch_alloc (&s->assign, k);
+}
+
+void
+ct_match_scratch_release (ct_match_scratch *s)
+{
+  free (s->cost);
+  free (s->rows);
+  free (s->match);
+  free (s->taken);
+  ct_assign_scratch_release (&s->assign);
+  memset (s, 0, sizeof *s);
+}
+
+/* Where the target's box should be in this frame, before its step. */
+static ct_box
+predicted (const ct_target *tg)
+{
+  ct_box b = tg->box;
+  if (tg->phase == CT_TARGET_ACTIVE) {
+    b.x += tg->box_vx;
+    b.y += tg->box_vy;
+  }
+  return b;
+}
+
+/* The MOT measures' IoU for a track on its object: below it the corners
+ * are drawn again inside the detection. */
+#define CT_REDRAW_IOU 0.5f
+
+static void
+confirm (ct_target *tg, const ct_params *p, ct_box det, float iou)
+{
+  tg->hits++;
+  tg->misses = 0;
+  if (tg->tentative && tg->hits >= p->probation)
+    tg->tentative = false;
+  if (iou < CT_REDRAW_IOU) {
+    tg->box = det;
+    tg->phase = CT_TARGET_PENDING;
+    return;
+  }
+  float g = (float) p->detection_gain;
+  tg->box.x += g * (det.x - tg->box.x);
+  tg->box.y += g * (det.y - tg->box.y);
+  tg->box.w += g * (det.w - tg->box.w);
+  tg->box.h += g * (det.h - tg->box.h);
+}
+
+int
+ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
+    const ct_box *dets, int n_dets, ct_match_scratch *s, uint32_t *dropped,
+    int *n_dropped)
+{
+  int rows = 0;
+  for (int i = 0; i < n_slots; i++)
+    if (targets[i].phase != CT_TARGET_FREE && rows < s->size / 2)
+      s->rows[rows++] = i;
+  if (n_dets > s->size / 2)
+    n_dets = s->size / 2;
+  int k = rows > n_dets ? rows : n_dets;
+  /* Padding costs 1, an IoU of 0: never better than a gated pair. */
+  for (int r = 0; r < k; r++)
+    for (int c = 0; c < k; c++) {
+      double cost = 1.0;
+      if (r < rows && c < n_dets)
+        cost = 1.0 - ct_box_iou (predicted (&targets[s->rows[r]]), dets[c]);
+      s->cost[(size_t) r * k + c] = cost;
+    }
+  for (int c = 0; c < k; c++)
+    s->taken[c] = false;
+  if (k > 0)
+    ct_assign (s->cost, k, k, &s->assign, s->match);
+  for (int r = 0; r < rows; r++) {
+    ct_target *tg = &targets[s->rows[r]];
+    int c = s->match[r];
+    float iou = c < n_dets ? ct_box_iou (predicted (tg), dets[c]) : 0.0f;
+    if (c < n_dets && iou >= p->detection_iou) {
+      s->taken[c] = true;
+      confirm (tg, p, dets[c], iou);
+      continue;
+    }
+    tg->misses++;
+    /* A tentative track that a detection frame misses was noise; a
+     * confirmed one goes after lost_timeout such frames. */
+    if (tg->tentative) {
+      tg->phase = CT_TARGET_FREE;
+    } else if (tg->misses > p->lost_timeout) {
+      tg->phase = CT_TARGET_FREE;
+      dropped[(*n_dropped)++] = tg->id;
+    }
+  }
+  /* The unmatched detections, first ones first, to the front. */
+  int fresh = 0;
+  for (int c = 0; c < n_dets; c++)
+    if (!s->taken[c])
+      s->match[fresh++] = c;
+  return fresh;
+}
