@@ -517,12 +517,7 @@ track_locked (GstCornerTrack * self, GstBuffer * buf, const GstVideoFrame * vf,
       ? collect_detections_locked (self, buf, fs->init_type) : -1;
 
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
-  ct_gray_view g;
-  if (!ct_frame_gray_view (&f, &g)) {
-    ct_frame_to_gray (&f, self->gray, f.width, NULL);
-    ct_gray_view packed = { self->gray, f.width, f.height, f.width };
-    g = packed;
-  }
+  ct_gray_view g = gst_corner_track_gray_view (&f, self->gray);
   const ct_box *dets = (const ct_box *) self->detections->data;
   ct_status st = ct_tracker_process_detections (self->tracker, &f, &g, dets,
       n_detections, err);

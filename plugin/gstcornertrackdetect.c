@@ -178,12 +178,7 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
 
   ct_error err;
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
-  ct_gray_view g;
-  if (!ct_frame_gray_view (&f, &g)) {
-    ct_frame_to_gray (&f, self->gray, f.width, NULL);
-    ct_gray_view packed = { self->gray, f.width, f.height, f.width };
-    g = packed;
-  }
+  ct_gray_view g = gst_corner_track_gray_view (&f, self->gray);
   if (ct_detector_set_params (self->detector, &p, &err) != CT_OK
       || ct_detector_process (self->detector, &g, &err) != CT_OK) {
     g_free (roi_type);

@@ -1,6 +1,8 @@
 /* GStreamer's video formats as the library's frame views. */
 #include "gstcornertrackformats.h"
 
+#include "ct-tracker.h"
+
 gboolean
 gst_corner_track_format (GstVideoFormat f, ct_format * out)
 {
@@ -32,4 +34,16 @@ gst_corner_track_frame_view (const GstVideoFrame * vf, ct_format format)
     f.strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE (vf, i);
   }
   return f;
+}
+
+ct_gray_view
+gst_corner_track_gray_view (const ct_frame * f, guint8 * scratch)
+{
+  ct_gray_view g;
+  if (!ct_frame_gray_view (f, &g)) {
+    ct_frame_to_gray (f, scratch, f->width, NULL);
+    ct_gray_view packed = { scratch, f->width, f->height, f->width };
+    g = packed;
+  }
+  return g;
 }

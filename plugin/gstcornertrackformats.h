@@ -24,6 +24,11 @@ gboolean gst_corner_track_format (GstVideoFormat format, ct_format * out);
 ct_frame gst_corner_track_frame_view (const GstVideoFrame * frame,
     ct_format format);
 
+/* The frame's luma: its own plane for I420, NV12 and GRAY8; for the
+ * packed formats, converted into scratch (width x height bytes). */
+ct_gray_view gst_corner_track_gray_view (const ct_frame * frame,
+    guint8 * scratch);
+
 G_END_DECLS
 
 #endif
