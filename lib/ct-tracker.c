@@ -477,12 +477,7 @@ ct_status
 ct_tracker_process (ct_tracker *t, const ct_frame *colour,
     const ct_gray_view *gray, ct_error *err)
 {
-  ct_status st = check_frame (t, colour, gray, err);
-  if (st != CT_OK)
-    return st;
-  t->n_dropped = 0;
-  t->n_ignored = 0;
-  return process_frame (t, colour, gray, err);
+  return ct_tracker_process_detections (t, colour, gray, NULL, -1, err);
 }
 
 ct_status
