@@ -8,11 +8,15 @@ run on one machine state; prints the median over the rounds.
 
 THREADS is the n-threads value, or - to leave it unset (for a build that has
 no such property). Without --run: this checkout's build with 1 and with 2.
+--detect adds the automatic pipeline on PETS (cornertrackdetect !
+cornertrack detections=motion, no initial boxes), for each run but the
+first's build: the detector's time is in the pipeline's fps only.
 """
 import argparse
 import os
 import re
 import statistics
+import subprocess
 import sys
 import tempfile
 
@@ -29,6 +33,7 @@ def main():
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--run", nargs=4, action="append",
                     metavar=("LABEL", "EVAL", "PLUGINS", "THREADS"))
+    ap.add_argument("--detect", action="store_true")
     args = ap.parse_args()
     if not os.path.isdir(ctscore.DATA):
         print(f"bench_element: no {ctscore.DATA}: skipped")
@@ -46,6 +51,11 @@ def main():
                     m = FIGURES.search(stdout)
                     figures.setdefault((seq, label), []).append(
                         tuple(float(x) for x in m.groups()))
+                if args.detect and threads != "-":
+                    stdout = automatic(out, binary, plugins, threads)
+                    figures.setdefault(("automatic", label), []).append(
+                        tuple(float(x) for x in PIPELINE.search(
+                            stdout).groups()))
     print("| sequence | run | element fps | KLT ms | filter ms | fps / first "
           "run's |")
     print("|---|---|---|---|---|---|")
@@ -57,7 +67,35 @@ def main():
             first = first or fps
             print(f"| {seq} | {label} | {fps:.1f} | {klt:.2f} | {filt:.2f} | "
                   f"{fps / first:.2f} |")
+    auto = [(label, figures[("automatic", label)]) for label, *_ in runs
+            if ("automatic", label) in figures]
+    if auto:
+        print("\nThe automatic pipeline on pets09_s2l1 1-400 (decode, "
+              "convert, detect, track):\n")
+        print("| run | pipeline fps | element fps |")
+        print("|---|---|---|")
+        for label, v in auto:
+            pipe, elem = (statistics.median(x) for x in zip(*v))
+            print(f"| {label} | {pipe:.1f} | {elem:.1f} |")
     return 0
+
+
+PIPELINE = re.compile(r"pipeline ([0-9.]+) fps, element ([0-9.]+) fps")
+
+
+def automatic(out, binary, plugins, threads):
+    """cornertrack-eval --detect on PETS 1-400; its stdout."""
+    folder, video, last = ctscore.MULTI["pets09_s2l1"]
+    env = dict(os.environ)
+    env["GST_PLUGIN_PATH"] = plugins or os.path.join(track_all.ROOT, "build",
+                                                     "plugin")
+    cmd = [binary or os.path.join(track_all.ROOT, "build", "tools",
+                                  "cornertrack-eval"),
+           "--input", os.path.join(ctscore.DATA, folder, video), "--output",
+           os.path.join(out, "automatic.txt"), "--to", str(last), "--detect",
+           "--prop", f"n-threads={threads}"]
+    return subprocess.run(cmd, env=env, capture_output=True, text=True,
+                          check=True).stdout
 
 
 if __name__ == "__main__":

@@ -105,7 +105,7 @@ if build_plugin and venv_python.found()
   benchmark('element', venv_python,
     args : [meson.project_source_root() / 'scripts' / 'bench_element.py',
       '--run', '1 thread', eval_path, plugin_build_dir, '1',
-      '--run', '2 threads', eval_path, plugin_build_dir, '2'],
+      '--run', '2 threads', eval_path, plugin_build_dir, '2', '--detect'],
     env : ['CT_DATA=' + meson.project_source_root() / '..' / 'shared' / 'data'],
     depends : [cornertrack_eval, gstcornertrack], timeout : 1800)
 elif build_plugin
