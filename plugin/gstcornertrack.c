@@ -114,7 +114,7 @@ GST_DEBUG_CATEGORY_STATIC (gst_corner_track_debug);
 #define DEFAULT_TARGETS NULL
 #define DEFAULT_ROI_TYPE "object"
 #define DEFAULT_POST_MESSAGES FALSE
-#define DEFAULT_INIT_FROM_META NULL
+#define DEFAULT_DETECTIONS NULL
 
 enum
 {
@@ -169,7 +169,7 @@ struct _GstCornerTrack
   gchar *targets;
   gchar *roi_type;
   gboolean post_messages;
-  gchar *init_from_meta;
+  gchar *detection_type;   /* the detections property: a roi_type */
 
   /* Stream state, under lock: the tracker runs in the streaming thread and
    * the action signals come from any thread. */
@@ -478,7 +478,7 @@ typedef struct
 {
   gchar *roi_type;
   gboolean post_messages;
-  GQuark init_type;
+  GQuark detection_type;
 } frame_settings;
 
 static frame_settings
@@ -488,8 +488,8 @@ snapshot_settings (GstCornerTrack * self)
   GST_OBJECT_LOCK (self);
   fs.roi_type = g_strdup (self->roi_type);
   fs.post_messages = self->post_messages;
-  fs.init_type = self->init_from_meta && self->init_from_meta[0]
-      ? g_quark_from_string (self->init_from_meta) : 0;
+  fs.detection_type = self->detection_type && self->detection_type[0]
+      ? g_quark_from_string (self->detection_type) : 0;
   GST_OBJECT_UNLOCK (self);
   return fs;
 }
@@ -513,8 +513,8 @@ track_locked (GstCornerTrack * self, GstBuffer * buf, const GstVideoFrame * vf,
     ct_tracker_restart (self->tracker);
     self->restart = FALSE;
   }
-  gint n_detections = fs->init_type != 0
-      ? collect_detections_locked (self, buf, fs->init_type) : -1;
+  gint n_detections = fs->detection_type != 0
+      ? collect_detections_locked (self, buf, fs->detection_type) : -1;
 
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
   ct_gray_view g = gst_corner_track_gray_view (&f, self->gray);
@@ -752,8 +752,8 @@ gst_corner_track_set_property (GObject * object, guint prop_id,
       break;
     case PROP_INIT_FROM_META:
     case PROP_DETECTIONS:
-      g_free (self->init_from_meta);
-      self->init_from_meta = g_value_dup_string (value);
+      g_free (self->detection_type);
+      self->detection_type = g_value_dup_string (value);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -795,7 +795,7 @@ gst_corner_track_get_property (GObject * object, guint prop_id,
       break;
     case PROP_INIT_FROM_META:
     case PROP_DETECTIONS:
-      g_value_set_string (value, self->init_from_meta);
+      g_value_set_string (value, self->detection_type);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -814,7 +814,7 @@ gst_corner_track_finalize (GObject * object)
   g_free (self->gray);
   g_free (self->targets);
   g_free (self->roi_type);
-  g_free (self->init_from_meta);
+  g_free (self->detection_type);
   g_free (self->first_refusal);
   g_array_free (self->pending, TRUE);
   g_array_free (self->detections, TRUE);
@@ -1115,7 +1115,7 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
       g_param_spec_string ("detections", "Detections",
           "roi_type of the upstream GstVideoRegionOfInterestMeta a detector "
           "writes, matched to tracks and starting new ones (empty: off)",
-          DEFAULT_INIT_FROM_META, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS
+          DEFAULT_DETECTIONS, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS
           | GST_PARAM_MUTABLE_PLAYING));
   /**
    * GstCornerTrack:init-from-meta:
@@ -1125,7 +1125,7 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    */
   g_object_class_install_property (gobject_class, PROP_INIT_FROM_META,
       g_param_spec_string ("init-from-meta", "Start from meta",
-          "Alias of detections", DEFAULT_INIT_FROM_META,
+          "Alias of detections", DEFAULT_DETECTIONS,
           G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
           GST_PARAM_MUTABLE_PLAYING));
   /**
