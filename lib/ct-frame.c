@@ -285,3 +285,47 @@ ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
   }
   return CT_OK;
 }
+
+ct_status
+ct_frame_to_rgb (const ct_frame *f, uint8_t *dst, int dst_stride,
+    ct_error *err)
+{
+  ct_status st = ct_frame_validate (f, err);
+  if (st != CT_OK)
+    return st;
+  if (dst == NULL || dst_stride < 3 * f->width)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "rgb: no destination or stride %d < 3 x width %d", dst_stride,
+        f->width);
+  int r, g, b, bpp, rgb[3];
+  bool packed = packed_layout (f->format, &r, &g, &b, &bpp);
+  bool planar = f->format == CT_FORMAT_I420;
+  for (int y = 0; y < f->height; y++) {
+    uint8_t *out = dst + (size_t) y * dst_stride;
+    const uint8_t *in = f->planes[0] + (size_t) y * f->strides[0];
+    if (packed) {
+      for (int x = 0; x < f->width; x++, in += bpp, out += 3) {
+        out[0] = in[r];
+        out[1] = in[g];
+        out[2] = in[b];
+      }
+      continue;
+    }
+    if (f->format == CT_FORMAT_GRAY8) {
+      for (int x = 0; x < f->width; x++, out += 3)
+        out[0] = out[1] = out[2] = in[x];
+      continue;
+    }
+    const uint8_t *cu = f->planes[1] + (size_t) (y / 2) * f->strides[1];
+    const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2)
+        * f->strides[2] : cu + 1;
+    int step = planar ? 1 : 2;
+    for (int x = 0; x < f->width; x++, out += 3) {
+      ct_yuv_to_rgb (in[x], cu[(x / 2) * step], cv[(x / 2) * step], rgb);
+      out[0] = (uint8_t) rgb[0];
+      out[1] = (uint8_t) rgb[1];
+      out[2] = (uint8_t) rgb[2];
+    }
+  }
+  return CT_OK;
+}

@@ -18,7 +18,7 @@
  * unchanged.
  *
  * The background is OpenCV's Gaussian mixture (MOG2, Zivkovic 2004) of the
- * luma plane: pixels it cannot explain are foreground, those it marks as
+ * frame's colour (of its luma for GRAY8): pixels it cannot explain are foreground, those it marks as
  * shadow are dropped, the mask is opened (speckle) and closed (the parts of
  * one walker), and its connected components are kept when their area lies
  * between #GstCornerTrackDetect:min-area and #GstCornerTrackDetect:max-area
@@ -80,7 +80,6 @@ struct _GstCornerTrackDetect
   /* Streaming thread only. */
   ct_detector *detector;
   ct_format format;
-  guint8 *gray;         /* luma of packed RGB frames */
 };
 
 static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
@@ -106,9 +105,6 @@ gst_corner_track_detect_set_info (GstVideoFilter * filter, GstCaps * in,
         (NULL));
     return FALSE;
   }
-  g_free (self->gray);
-  self->gray = g_malloc ((gsize) GST_VIDEO_INFO_WIDTH (in_info)
-      * GST_VIDEO_INFO_HEIGHT (in_info));
   /* A new size starts a new background in the library. */
   return TRUE;
 }
@@ -134,7 +130,6 @@ gst_corner_track_detect_stop (GstBaseTransform * trans)
 {
   GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (trans);
   g_clear_pointer (&self->detector, ct_detector_free);
-  g_clear_pointer (&self->gray, g_free);
   return TRUE;
 }
 
@@ -178,9 +173,8 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
 
   ct_error err;
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
-  ct_gray_view g = gst_corner_track_gray_view (&f, self->gray);
   if (ct_detector_set_params (self->detector, &p, &err) != CT_OK
-      || ct_detector_process (self->detector, &g, &err) != CT_OK) {
+      || ct_detector_process (self->detector, &f, &err) != CT_OK) {
     g_free (roi_type);
     GST_ELEMENT_ERROR (self, LIBRARY, FAILED, ("Motion detection failed"),
         ("%s", err.message));
@@ -306,7 +300,6 @@ gst_corner_track_detect_finalize (GObject * object)
 {
   GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (object);
   ct_detector_free (self->detector);
-  g_free (self->gray);
   g_free (self->roi_type);
   G_OBJECT_CLASS (parent_class)->finalize (object);
 }

@@ -36,7 +36,7 @@ detector (void)
 static int
 process (ct_detector *d)
 {
-  ct_gray_view g = { img, W, H, W };
+  ct_frame g = { CT_FORMAT_GRAY8, W, H, { img, NULL, NULL }, { W, 0, 0 } };
   ct_error err;
   ck_assert_msg (ct_detector_process (d, &g, &err) == CT_OK, "%s",
       err.message);
@@ -131,14 +131,18 @@ START_TEST (test_bad_params_and_input)
   ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
   ck_assert_ptr_null (d);
   ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
-  ct_gray_view tiny = { img, 4, 4, 4 };
+  ct_frame tiny = { CT_FORMAT_GRAY8, 4, 4, { img, NULL, NULL }, { 4, 0, 0 } };
   ck_assert_int_eq (ct_detector_process (d, &tiny, NULL), CT_ERR_INVALID);
   ck_assert_int_eq (ct_detector_process (d, NULL, NULL), CT_ERR_INVALID);
-  /* A size change starts a new model instead of failing. */
-  ct_gray_view small = { img, 160, 120, 160 };
+  /* A change of size or of channels starts a new model instead of
+   * failing. */
+  ct_frame small = { CT_FORMAT_GRAY8, 160, 120, { img, NULL, NULL },
+    { 160, 0, 0 } };
   ck_assert_int_eq (ct_detector_process (d, &small, NULL), CT_OK);
-  ct_gray_view full = { img, W, H, W };
-  ck_assert_int_eq (ct_detector_process (d, &full, NULL), CT_OK);
+  static uint8_t rgb[W * H * 3];
+  ct_frame colour = { CT_FORMAT_RGB, W, H, { rgb, NULL, NULL },
+    { 3 * W, 0, 0 } };
+  ck_assert_int_eq (ct_detector_process (d, &colour, NULL), CT_OK);
   ct_detector_reset (d);
   int n = -1;
   ct_detector_objects (d, &n);

@@ -13,12 +13,13 @@
 #include <opencv2/video/background_segm.hpp>
 
 #include "ct-error-private.h"
+#include "ct-tracker.h"
 
 struct ct_detector {
   ct_detect_params params;
   cv::Ptr<cv::BackgroundSubtractorMOG2> mog;
-  int width = 0, height = 0;
-  cv::Mat mask, labels, stats, centroids, open_kernel, close_kernel;
+  int width = 0, height = 0, channels = 0;
+  cv::Mat rgb, mask, labels, stats, centroids, open_kernel, close_kernel;
   std::vector<ct_detection> objects;
 };
 
@@ -171,23 +172,36 @@ collect (ct_detector *d)
 }
 
 extern "C" ct_status
-ct_detector_process (ct_detector *d, const ct_gray_view *frame, ct_error *err)
+ct_detector_process (ct_detector *d, const ct_frame *frame, ct_error *err)
 {
-  if (d == NULL || frame == NULL || frame->data == NULL)
-    return ct_error_set (err, CT_ERR_INVALID, "detect: NULL argument");
-  if (frame->width < 8 || frame->height < 8 || frame->stride < frame->width)
-    return ct_error_set (err, CT_ERR_INVALID,
-        "detect: frame %dx%d, stride %d", frame->width, frame->height,
-        frame->stride);
+  if (d == NULL)
+    return ct_error_set (err, CT_ERR_INVALID, "detect: NULL detector");
+  ct_status st = ct_frame_validate (frame, err);
+  if (st != CT_OK)
+    return st;
   try {
+    int channels = frame->format == CT_FORMAT_GRAY8 ? 1 : 3;
     if (d->mog.empty () || frame->width != d->width
-        || frame->height != d->height) {
+        || frame->height != d->height || channels != d->channels) {
       start_model (d);
       d->width = frame->width;
       d->height = frame->height;
+      d->channels = channels;
     }
-    cv::Mat img (frame->height, frame->width, CV_8UC1,
-        const_cast<uint8_t *> (frame->data), (size_t) frame->stride);
+    /* Colour, where MOG2 tells a shadow (the background darker, its hue
+     * kept) from an object; the luma alone of a grey camera. */
+    cv::Mat img;
+    if (channels == 1) {
+      img = cv::Mat (frame->height, frame->width, CV_8UC1,
+          const_cast<uint8_t *> (frame->planes[0]),
+          (size_t) frame->strides[0]);
+    } else {
+      d->rgb.create (frame->height, frame->width, CV_8UC3);
+      st = ct_frame_to_rgb (frame, d->rgb.data, (int) d->rgb.step, err);
+      if (st != CT_OK)
+        return st;
+      img = d->rgb;
+    }
     d->mog->apply (img, d->mask, d->params.learning_rate);
     /* MOG2 marks shadows 127 and foreground 255. */
     cv::threshold (d->mask, d->mask, 200, 255, cv::THRESH_BINARY);

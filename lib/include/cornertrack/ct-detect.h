@@ -1,7 +1,7 @@
 /* cornertrack motion detection: moving objects in front of a static camera.
  *
  * Background subtraction by OpenCV's Gaussian mixture (MOG2; Zivkovic,
- * ICPR 2004) on the luma plane, shadows dropped, the mask opened and closed,
+ * ICPR 2004) on the frame's colour (its luma for GRAY8), shadows dropped, the mask opened and closed,
  * its connected components kept by size and fill. The second part of the
  * library that sees OpenCV; this header is plain C.
  *
@@ -64,9 +64,9 @@ ct_status ct_detector_set_params (ct_detector *d, const ct_detect_params *p,
 void ct_detector_reset (ct_detector *d);
 
 /* Updates the background with frame and finds the objects in front of it,
- * largest first. frame is borrowed for the call only; a change of size
- * starts a new model. */
-ct_status ct_detector_process (ct_detector *d, const ct_gray_view *frame,
+ * largest first. frame is borrowed for the call only; a change of size or
+ * of the number of channels (GRAY8 or colour) starts a new model. */
+ct_status ct_detector_process (ct_detector *d, const ct_frame *frame,
     ct_error *err);
 
 /* This frame's objects, owned by d until the next process or reset. */

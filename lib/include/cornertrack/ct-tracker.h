@@ -155,6 +155,12 @@ ct_timing ct_tracker_get_timing (const ct_tracker *t);
 ct_status ct_frame_to_gray (const ct_frame *frame, uint8_t *dst,
     int dst_stride, ct_error *err);
 
+/* Writes the frame as packed R, G, B bytes into dst (width x height,
+ * dst_stride bytes a row): YUV through BT.601 (the colour histograms'
+ * conversion), GRAY8 as grey. */
+ct_status ct_frame_to_rgb (const ct_frame *frame, uint8_t *dst,
+    int dst_stride, ct_error *err);
+
 /* The frame's own luma plane, when its format has one (I420, NV12, GRAY8):
  * borrowed like the frame. False for packed formats, which need
  * ct_frame_to_gray. */
