@@ -1,4 +1,5 @@
-# The one C++ file: the KLT shim over OpenCV.
+# The C++ over OpenCV: the KLT shim and the motion detector, each behind a
+# C API.
 add_languages('cpp', native : false)
 cxx = meson.get_compiler('cpp')
 

@@ -1,4 +1,4 @@
-/* The one C++ file of cornertrack: OpenCV's Shi-Tomasi detector and pyramidal
+/* The KLT shim of cornertrack: OpenCV's Shi-Tomasi detector and pyramidal
  * Lucas-Kanade behind the C API of ct-klt.h. Every entry point catches every
  * exception; OpenCV types never leave this file. */
 #include "ct-klt.h"
