@@ -179,9 +179,9 @@ struct _GstCornerTrack
   GArray *initial;          /* boxes of `targets`, added at the first caps */
   GArray *detections;       /* ct_box: this buffer's upstream meta */
   GArray *pending;          /* pending_box: added since the last frame; they
-                             * start at the next one and cover upstream
-                             * meta, and those added before the first caps
-                             * are checked against the frame then */
+                             * start at the next one, and those added before
+                             * the first caps are checked against the frame
+                             * then */
   guint refused;            /* boxes refused since the last report */
   gchar *first_refusal;     /* why the first of them was */
   gboolean restart;
