@@ -1,6 +1,7 @@
 /* Targets stepped on several threads: the pool runs every item once, and
  * the tracks are byte for byte the same for any number of threads. */
 #include <stdatomic.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "ct-check.h"
@@ -76,12 +77,16 @@ typedef struct {
   ct_corner corners[8];
 } row;
 
+/* With extras, the camera's motion is on and every third frame brings the
+ * objects' boxes as detections, so that the serial parts those add run
+ * too. */
 static int
-run (scene *s, int n_threads, row *rows)
+run (scene *s, int n_threads, bool extras, row *rows)
 {
   ct_params p;
   ct_params_init (&p);
   p.n_threads = n_threads;
+  p.camera_motion = extras;
   ct_rng rng;
   ct_rng_seed (&rng, 7);
   ct_tracker *t;
@@ -97,8 +102,12 @@ run (scene *s, int n_threads, row *rows)
     scene_render (s, f);
     ct_frame fr = scene_frame (s);
     ct_gray_view g = scene_gray (s);
-    ck_assert_msg (ct_tracker_process (t, &fr, &g, &err) == CT_OK, "%s",
-        err.message);
+    ct_box dets[12];
+    int n_dets = extras && f % 3 == 0 ? scene_n_objects (s) : -1;
+    for (int i = 0; i < n_dets; i++)
+      dets[i] = scene_truth (s, i, f);
+    ck_assert_msg (ct_tracker_process_detections (t, &fr, &g, dets, n_dets,
+            &err) == CT_OK, "%s", err.message);
     int n;
     const ct_track *tr = ct_tracker_get_tracks (t, &n);
     for (int k = 0; k < n && n_rows < MAX_ROWS; k++) {
@@ -118,15 +127,17 @@ START_TEST (test_tracks_do_not_depend_on_threads)
 {
   static row one[MAX_ROWS], many[MAX_ROWS];
   scene *s = crowd ();
-  int n_one = run (s, 1, one);
-  ck_assert_int_gt (n_one, 6 * FRAMES);
-  for (int threads = 2; threads <= 4; threads += 2) {
-    int n = run (s, threads, many);
-    ck_assert_int_eq (n, n_one);
-    for (int i = 0; i < n; i++)
-      ck_assert_msg (memcmp (&one[i], &many[i], sizeof one[i]) == 0,
-          "%d threads: row %d (id %u) differs from 1 thread", threads, i,
-          many[i].track.id);
+  for (int extras = 0; extras < 2; extras++) {
+    int n_one = run (s, 1, extras, one);
+    ck_assert_int_gt (n_one, 6 * FRAMES);
+    for (int threads = 2; threads <= 4; threads += 2) {
+      int n = run (s, threads, extras, many);
+      ck_assert_int_eq (n, n_one);
+      for (int i = 0; i < n; i++)
+        ck_assert_msg (memcmp (&one[i], &many[i], sizeof one[i]) == 0,
+            "%d threads%s: row %d (id %u) differs from 1 thread", threads,
+            extras ? " with detections" : "", i, many[i].track.id);
+    }
   }
   scene_free (s);
 }
