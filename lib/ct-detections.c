@@ -80,13 +80,13 @@ ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
     n_dets = s->size / 2;
   int k = rows > n_dets ? rows : n_dets;
   /* Padding costs 1, an IoU of 0: never better than a gated pair. */
-  for (int r = 0; r < k; r++)
-    for (int c = 0; c < k; c++) {
-      double cost = 1.0;
-      if (r < rows && c < n_dets)
-        cost = 1.0 - ct_box_iou (predicted (&targets[s->rows[r]]), dets[c]);
-      s->cost[(size_t) r * k + c] = cost;
-    }
+  for (int r = 0; r < k; r++) {
+    ct_box none = { 0, 0, 0, 0 };
+    ct_box b = r < rows ? predicted (&targets[s->rows[r]]) : none;
+    for (int c = 0; c < k; c++)
+      s->cost[(size_t) r * k + c] = r < rows && c < n_dets
+          ? 1.0 - ct_box_iou (b, dets[c]) : 1.0;
+  }
   for (int c = 0; c < k; c++)
     s->taken[c] = false;
   if (k > 0)
@@ -94,7 +94,9 @@ ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
   for (int r = 0; r < rows; r++) {
     ct_target *tg = &targets[s->rows[r]];
     int c = s->match[r];
-    float iou = c < n_dets ? ct_box_iou (predicted (tg), dets[c]) : 0.0f;
+    /* Exact: the cost is 1 less a float, in double. */
+    float iou = c < n_dets ? (float) (1.0 - s->cost[(size_t) r * k + c])
+        : 0.0f;
     if (c < n_dets && iou >= p->detection_iou) {
       s->taken[c] = true;
       confirm (tg, p, dets[c], iou);
