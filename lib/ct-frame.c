@@ -102,21 +102,25 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
       (int) f->format);
 }
 
-/* One row's bins in [x0, x1), the format dispatched once a row. */
+/* One row's pixels in [x0, x1) as packed R, G, B bytes, out[0] for x0,
+ * the format dispatched once a row: YUV through BT.601, GRAY8 as grey. */
 static void
-fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
+row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
 {
   int r, g, b, bpp, rgb[3];
+  const uint8_t *row = f->planes[0] + (size_t) y * f->strides[0];
   if (packed_layout (f->format, &r, &g, &b, &bpp)) {
-    const uint8_t *p = f->planes[0] + (size_t) y * f->strides[0] + x0 * bpp;
-    for (int x = x0; x < x1; x++, p += bpp)
-      out[x] = ct_rgb_bin (p[r], p[g], p[b]);
+    const uint8_t *p = row + (size_t) x0 * bpp;
+    for (int x = x0; x < x1; x++, p += bpp, out += 3) {
+      out[0] = p[r];
+      out[1] = p[g];
+      out[2] = p[b];
+    }
     return;
   }
-  const uint8_t *luma = f->planes[0] + (size_t) y * f->strides[0];
   if (f->format == CT_FORMAT_GRAY8) {
-    for (int x = x0; x < x1; x++)
-      out[x] = ct_rgb_bin (luma[x], luma[x], luma[x]);
+    for (int x = x0; x < x1; x++, out += 3)
+      out[0] = out[1] = out[2] = row[x];
     return;
   }
   bool planar = f->format == CT_FORMAT_I420;
@@ -124,9 +128,23 @@ fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
   const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2]
       : cu + 1;
   int step = planar ? 1 : 2;
+  for (int x = x0; x < x1; x++, out += 3) {
+    ct_yuv_to_rgb (row[x], cu[(x / 2) * step], cv[(x / 2) * step], rgb);
+    out[0] = (uint8_t) rgb[0];
+    out[1] = (uint8_t) rgb[1];
+    out[2] = (uint8_t) rgb[2];
+  }
+}
+
+/* One block row's bins in [x0, x1), at most CT_BINMAP_BLOCK pixels. */
+static void
+fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
+{
+  uint8_t rgb[3 * CT_BINMAP_BLOCK];
+  row_rgb (f, y, x0, x1, rgb);
   for (int x = x0; x < x1; x++) {
-    ct_yuv_to_rgb (luma[x], cu[(x / 2) * step], cv[(x / 2) * step], rgb);
-    out[x] = ct_rgb_bin (rgb[0], rgb[1], rgb[2]);
+    const uint8_t *p = rgb + 3 * (x - x0);
+    out[x] = ct_rgb_bin (p[0], p[1], p[2]);
   }
 }
 
@@ -297,35 +315,7 @@ ct_frame_to_rgb (const ct_frame *f, uint8_t *dst, int dst_stride,
     return ct_error_set (err, CT_ERR_INVALID,
         "rgb: no destination or stride %d < 3 x width %d", dst_stride,
         f->width);
-  int r, g, b, bpp, rgb[3];
-  bool packed = packed_layout (f->format, &r, &g, &b, &bpp);
-  bool planar = f->format == CT_FORMAT_I420;
-  for (int y = 0; y < f->height; y++) {
-    uint8_t *out = dst + (size_t) y * dst_stride;
-    const uint8_t *in = f->planes[0] + (size_t) y * f->strides[0];
-    if (packed) {
-      for (int x = 0; x < f->width; x++, in += bpp, out += 3) {
-        out[0] = in[r];
-        out[1] = in[g];
-        out[2] = in[b];
-      }
-      continue;
-    }
-    if (f->format == CT_FORMAT_GRAY8) {
-      for (int x = 0; x < f->width; x++, out += 3)
-        out[0] = out[1] = out[2] = in[x];
-      continue;
-    }
-    const uint8_t *cu = f->planes[1] + (size_t) (y / 2) * f->strides[1];
-    const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2)
-        * f->strides[2] : cu + 1;
-    int step = planar ? 1 : 2;
-    for (int x = 0; x < f->width; x++, out += 3) {
-      ct_yuv_to_rgb (in[x], cu[(x / 2) * step], cv[(x / 2) * step], rgb);
-      out[0] = (uint8_t) rgb[0];
-      out[1] = (uint8_t) rgb[1];
-      out[2] = (uint8_t) rgb[2];
-    }
-  }
+  for (int y = 0; y < f->height; y++)
+    row_rgb (f, y, 0, f->width, dst + (size_t) y * dst_stride);
   return CT_OK;
 }
