@@ -23,8 +23,9 @@ typedef struct
   GArray *init;        /* ct_eval_init, by frame */
   guint next_init;
   GHashTable *ids;     /* track id -> the init file's id (any, 0 too) */
-  gboolean own_ids;    /* tracks the tool did not start keep their ids */
-  gboolean all_frames; /* the pipeline sees frames before --from too */
+  gboolean detect;     /* cornertrackdetect starts the tracks: they keep
+                        * their own ids, and frames before --from feed its
+                        * background too */
   int from, to;
   int frame;           /* 1-based index of the frame at the tracker's sink */
   int width, height;
@@ -72,7 +73,7 @@ on_sink_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
 {
   eval *ev = data;
   ev->frame++;
-  if (ev->frame < ev->from && !ev->all_frames)
+  if (ev->frame < ev->from && !ev->detect)
     return GST_PAD_PROBE_DROP;
   if (ev->to > 0 && ev->frame > ev->to) {
     if (ev->frame == ev->to + 1)
@@ -136,7 +137,7 @@ on_src_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
     gpointer gt;
     if (!g_hash_table_lookup_extended (ev->ids, GINT_TO_POINTER (roi->id),
             NULL, &gt)) {
-      if (!ev->own_ids)
+      if (!ev->detect)
         continue;
       gt = GINT_TO_POINTER (roi->id);
     }
@@ -569,9 +570,7 @@ main (int argc, char **argv)
   ev.from = from;
   ev.to = to;
   ev.keep_lost = keep_lost;
-  /* With a detector the tracks are its own, and every frame from the first
-   * feeds the background model; --from limits the rows written. */
-  ev.own_ids = ev.all_frames = detect;
+  ev.detect = detect;
   ev.init = init_path != NULL ? ct_eval_read_init (init_path, from, to, &err)
       : g_array_new (FALSE, FALSE, sizeof (ct_eval_init));
   if (ev.init == NULL) {
