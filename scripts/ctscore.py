@@ -80,6 +80,13 @@ def single_track(rows, n_frames, first_box):
     return boxes
 
 
+def cornertrack_boxes(tracks_path, gt):
+    """One box per frame of gt from cornertrack's tracks file of a single
+    target: the rows of id 1, the one the init file starts."""
+    rows = read_rows(tracks_path)
+    return single_track(rows[rows[:, 1] == 1], len(gt), gt[0])
+
+
 def otb_figures(boxes, gt):
     """Mean centre error, precision at 20 px and success AUC over IoU
     thresholds 0 to 1 (21 of them, as in OTB)."""

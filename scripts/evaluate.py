@@ -59,8 +59,7 @@ def single(name, peers, out_dir, with_cmt):
         tracks = os.path.join(out_dir, f"{name}-{label.replace(' ', '-')}.txt")
         fps, pipe_fps = cornertrack(imgs, os.path.join(base, "gt.txt"),
                                     tracks, n, props)
-        rows = ctscore.read_rows(tracks)
-        boxes = ctscore.single_track(rows[rows[:, 1] == 1], n, gt[0])
+        boxes = ctscore.cornertrack_boxes(tracks, gt)
         results[label] = dict(ctscore.otb_figures(boxes, gt), fps=fps,
                               pipeline_fps=pipe_fps)
     if with_cmt:

@@ -25,8 +25,7 @@ def score(name, tracks):
     if name in ctscore.SINGLE:
         folder, _ = ctscore.SINGLE[name]
         gt = ctscore.read_boxes(os.path.join(ctscore.DATA, folder, "gt.txt"))
-        rows = ctscore.read_rows(tracks)
-        boxes = ctscore.single_track(rows[rows[:, 1] == 1], len(gt), gt[0])
+        boxes = ctscore.cornertrack_boxes(tracks, gt)
         return {"auc": ctscore.otb_figures(boxes, gt)["success_auc"]}
     folder, _, last = ctscore.MULTI[name]
     m = ctscore.mot_figures(os.path.join(ctscore.DATA, folder, "gt.txt"),
