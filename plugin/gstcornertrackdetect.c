@@ -74,7 +74,7 @@ struct _GstCornerTrackDetect
 
   /* Settings, under the object lock. */
   ct_detect_params params;
-  gchar *roi_type;
+  GQuark roi_type;      /* interned once, read every frame */
   gboolean post_messages;
 
   /* Streaming thread only. */
@@ -167,7 +167,7 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
   GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (filter);
   GST_OBJECT_LOCK (self);
   ct_detect_params p = self->params;
-  gchar *roi_type = g_strdup (self->roi_type);
+  GQuark type = self->roi_type;
   gboolean post = self->post_messages;
   GST_OBJECT_UNLOCK (self);
 
@@ -175,14 +175,12 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
   if (ct_detector_set_params (self->detector, &p, &err) != CT_OK
       || ct_detector_process (self->detector, &f, &err) != CT_OK) {
-    g_free (roi_type);
     GST_ELEMENT_ERROR (self, LIBRARY, FAILED, ("Motion detection failed"),
         ("%s", err.message));
     return GST_FLOW_ERROR;
   }
   int n;
   const ct_detection *o = ct_detector_objects (self->detector, &n);
-  GQuark type = g_quark_from_string (roi_type);
   for (int i = 0; i < n; i++) {
     ct_rect r;
     if (!ct_box_to_rect (&o[i].box, f.width, f.height, &r))
@@ -193,7 +191,6 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
   GST_LOG_OBJECT (self, "%d objects", n);
   if (post)
     post_boxes (self, vf->buffer, o, n);
-  g_free (roi_type);
   return GST_FLOW_OK;
 }
 
@@ -230,12 +227,11 @@ gst_corner_track_detect_set_property (GObject * object, guint prop_id,
       p->min_fill = g_value_get_double (value);
       break;
     case PROP_ROI_TYPE:
-      g_free (self->roi_type);
-      self->roi_type = g_value_dup_string (value);
-      if (self->roi_type == NULL || self->roi_type[0] == '\0') {
-        g_free (self->roi_type);
-        self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
-      }
+    {
+      const gchar *type = g_value_get_string (value);
+      self->roi_type = g_quark_from_string (type && type[0] ? type
+          : DEFAULT_ROI_TYPE);
+    }
       break;
     case PROP_POST_MESSAGES:
       self->post_messages = g_value_get_boolean (value);
@@ -283,7 +279,7 @@ gst_corner_track_detect_get_property (GObject * object, guint prop_id,
       g_value_set_double (value, p->min_fill);
       break;
     case PROP_ROI_TYPE:
-      g_value_set_string (value, self->roi_type);
+      g_value_set_string (value, g_quark_to_string (self->roi_type));
       break;
     case PROP_POST_MESSAGES:
       g_value_set_boolean (value, self->post_messages);
@@ -300,7 +296,6 @@ gst_corner_track_detect_finalize (GObject * object)
 {
   GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (object);
   ct_detector_free (self->detector);
-  g_free (self->roi_type);
   G_OBJECT_CLASS (parent_class)->finalize (object);
 }
 
@@ -437,5 +432,5 @@ static void
 gst_corner_track_detect_init (GstCornerTrackDetect * self)
 {
   ct_detect_params_init (&self->params);
-  self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
+  self->roi_type = g_quark_from_static_string (DEFAULT_ROI_TYPE);
 }
