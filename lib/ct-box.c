@@ -16,14 +16,27 @@ ct_box_valid (const ct_box *b)
       && b->w <= CT_BOX_LIMIT && b->h <= CT_BOX_LIMIT;
 }
 
-float
-ct_box_iou (ct_box a, ct_box b)
+static float
+intersection (ct_box a, ct_box b)
 {
   float x0 = fmaxf (a.x, b.x), y0 = fmaxf (a.y, b.y);
   float x1 = fminf (a.x + a.w, b.x + b.w), y1 = fminf (a.y + a.h, b.y + b.h);
-  float inter = fmaxf (x1 - x0, 0.0f) * fmaxf (y1 - y0, 0.0f);
+  return fmaxf (x1 - x0, 0.0f) * fmaxf (y1 - y0, 0.0f);
+}
+
+float
+ct_box_iou (ct_box a, ct_box b)
+{
+  float inter = intersection (a, b);
   float uni = a.w * a.h + b.w * b.h - inter;
   return uni > 0.0f ? inter / uni : 0.0f;
+}
+
+float
+ct_box_covered (ct_box a, ct_box b)
+{
+  float area = a.w * a.h;
+  return area > 0.0f ? intersection (a, b) / area : 0.0f;
 }
 
 bool

@@ -48,13 +48,20 @@ predicted (const ct_target *tg)
  * are drawn again inside the detection. */
 #define CT_REDRAW_IOU 0.5f
 
+/* A detection whose area lies at least this much inside a track's box is a
+ * part of what the track follows (a walker split at the waist), not a new
+ * object. */
+#define CT_PART_OF 0.5f
+
 static void
 confirm (ct_target *tg, const ct_params *p, ct_box det, float iou)
 {
   tg->hits++;
   tg->misses = 0;
-  if (tg->tentative && tg->hits >= p->probation)
+  if (tg->tentative && tg->hits >= p->probation) {
     tg->tentative = false;
+    tg->reid_pending = true;
+  }
   if (iou < CT_REDRAW_IOU) {
     tg->box = det;
     tg->phase = CT_TARGET_PENDING;
@@ -69,9 +76,10 @@ confirm (ct_target *tg, const ct_params *p, ct_box det, float iou)
 
 int
 ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
-    const ct_box *dets, int n_dets, ct_match_scratch *s, uint32_t *dropped,
-    int *n_dropped)
+    const ct_box *dets, int n_dets, ct_match_scratch *s, int *lapsed,
+    int *n_lapsed)
 {
+  *n_lapsed = 0;
   int rows = 0;
   for (int i = 0; i < n_slots; i++)
     if (targets[i].phase != CT_TARGET_FREE && rows < s->size / 2)
@@ -108,14 +116,21 @@ ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
     if (tg->tentative) {
       tg->phase = CT_TARGET_FREE;
     } else if (tg->misses > p->lost_timeout) {
-      tg->phase = CT_TARGET_FREE;
-      dropped[(*n_dropped)++] = tg->id;
+      lapsed[(*n_lapsed)++] = s->rows[r];
     }
   }
-  /* The unmatched detections, first ones first, to the front. */
+  /* The unmatched detections, first ones first, to the front, but for the
+   * parts of a track that stays. */
   int fresh = 0;
-  for (int c = 0; c < n_dets; c++)
-    if (!s->taken[c])
+  for (int c = 0; c < n_dets; c++) {
+    bool part = s->taken[c];
+    for (int r = 0; r < rows && !part; r++) {
+      const ct_target *tg = &targets[s->rows[r]];
+      part = tg->phase != CT_TARGET_FREE && tg->misses <= p->lost_timeout
+          && ct_box_covered (dets[c], predicted (tg)) >= CT_PART_OF;
+    }
+    if (!part)
       s->match[fresh++] = c;
+  }
   return fresh;
 }

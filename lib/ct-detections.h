@@ -21,13 +21,16 @@ bool ct_match_scratch_alloc (ct_match_scratch *s, int max_targets);
 void ct_match_scratch_release (ct_match_scratch *s);
 
 /* Matches the frame's detections to the live targets of targets[0..n_slots)
- * and corrects, confirms or drops them (ct_params.probation, detection_iou,
- * detection_gain, lost_timeout); the ids of the confirmed targets dropped
- * are appended to dropped. Returns how many detections matched none: their
- * indices are s->match[0..returned), for the caller to start. Detections
+ * and corrects, confirms or removes them (ct_params.probation,
+ * detection_iou, detection_gain, lost_timeout). A tentative target that the
+ * frame misses is freed; the slots of the confirmed ones missed too long
+ * are written to lapsed, *n_lapsed of them, for the caller to drop. A
+ * target confirmed now is marked reid_pending. Returns how many detections
+ * start a target: their indices are s->match[0..returned), those that
+ * matched none and are not a part of a live target's box. Detections
  * beyond max_targets are ignored (a detector lists the largest first). */
 int ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
-    const ct_box *dets, int n_dets, ct_match_scratch *s, uint32_t *dropped,
-    int *n_dropped);
+    const ct_box *dets, int n_dets, ct_match_scratch *s, int *lapsed,
+    int *n_lapsed);
 
 #endif

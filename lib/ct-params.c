@@ -41,6 +41,7 @@ ct_params_init (ct_params *p)
   p->probation = 3;
   p->detection_iou = 0.3;
   p->detection_gain = 0.5;
+  p->reid_timeout = 50;
   ct_klt_params_init (&p->klt);
 }
 
@@ -83,6 +84,7 @@ static const ct_param_range ranges[] = {
   INT_FIELD (probation, 1, 1000),
   DOUBLE_FIELD (detection_iou, 1e-6, 1.0),
   DOUBLE_FIELD (detection_gain, 0.0, 1.0),
+  INT_FIELD (reid_timeout, 0, 100000),
   INT_FIELD (klt.max_features, CT_KLT_MAX_FEATURES_MIN,
       CT_KLT_MAX_FEATURES_MAX),
 };

@@ -27,6 +27,9 @@ ct_box ct_box_grow (ct_box b, float margin);
 /* The bounding box of n points, grown by margin. */
 ct_box ct_box_bounds (const ct_pt *pts, size_t n, float margin);
 
+/* The share of a's area that b covers; 0 for an empty a. */
+float ct_box_covered (ct_box a, ct_box b);
+
 /* The share of b's area inside the frame; 0 for an empty box. */
 float ct_box_visible_fraction (ct_box b, int width, int height);
 
@@ -292,6 +295,14 @@ typedef struct {
                       * published */
   int hits;          /* detections matched so far */
   int misses;        /* detection frames since the last match */
+  bool reid_pending; /* confirmed and not yet compared with the lost tracks
+                      * (ct-reid.h) */
+  /* The box and its motion when the target was last seen (tracking, and
+   * matched by the last detection frame), unseen frames ago: what a lost
+   * target is re-identified from, as its own box drifts once lost. */
+  ct_box seen_box;
+  float seen_vx, seen_vy;
+  int unseen;
 } ct_target;
 
 /* The frame as every target sees it in one step. */

@@ -17,6 +17,7 @@
 #include "ct-detections.h"
 #include "ct-error-private.h"
 #include "ct-pool.h"
+#include "ct-reid.h"
 #include "ct-sort.h"
 
 /* One thread's scratch for the target steps it runs. */
@@ -54,7 +55,9 @@ struct ct_tracker {
   int *stepped;         /* the slots stepped in parallel this frame */
   float *motion_scratch; /* 4 * max_features: ct_camera_refine's */
   ct_match_scratch match;
+  int *lapsed;          /* slots the detections drop this frame */
   int n_ignored, first_ignored; /* the last frame's detections not taken */
+  ct_gallery gallery;   /* the lost tracks, for re-identification */
 };
 
 static double
@@ -132,11 +135,13 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
   t->stepped = calloc (nt, sizeof *t->stepped);
   t->motion_scratch = calloc (4 * (size_t) p->klt.max_features,
       sizeof *t->motion_scratch);
+  t->lapsed = calloc (nt, sizeof *t->lapsed);
 
   t->pool = ct_pool_new (pool_threads (p));
   bool ok = t->targets && t->tracks && t->dropped && t->regions && t->boxes
-      && t->stepped && t->motion_scratch && t->pool
-      && ct_match_scratch_alloc (&t->match, p->max_targets);
+      && t->stepped && t->motion_scratch && t->lapsed && t->pool
+      && ct_match_scratch_alloc (&t->match, p->max_targets)
+      && ct_gallery_alloc (&t->gallery, p->max_targets);
   if (ok) {
     int nw = ct_pool_size (t->pool);
     t->workers = calloc ((size_t) nw, sizeof *t->workers);
@@ -174,7 +179,9 @@ ct_tracker_free (ct_tracker *t)
   free (t->boxes);
   free (t->stepped);
   free (t->motion_scratch);
+  free (t->lapsed);
   ct_match_scratch_release (&t->match);
+  ct_gallery_release (&t->gallery);
 
   ct_binmap_release (&t->map);
   free (t);
@@ -212,6 +219,10 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
     return ct_error_set (err, CT_ERR_FULL, "add: %d targets already",
         t->p.max_targets);
   uint32_t id = requested_id != 0 ? requested_id : t->next_id;
+  /* The caller's id is not given back to a new track as well. */
+  for (int i = 0; i < t->gallery.size; i++)
+    if (t->gallery.entries[i].id == id)
+      t->gallery.entries[i].id = 0;
   if (id >= t->next_id)
     t->next_id = id == UINT32_MAX ? UINT32_MAX : id + 1;
   tg->id = id;
@@ -223,6 +234,10 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   tg->duplicate_streak = 0;
   tg->tentative = false;
   tg->hits = tg->misses = 0;
+  tg->reid_pending = false;
+  tg->seen_box = *box;
+  tg->seen_vx = tg->seen_vy = 0.0f;
+  tg->unseen = 0;
   tg->confidence = 0.0f;
   tg->state = CT_TRACK_TRACKING;
   if (out_id != NULL)
@@ -263,6 +278,81 @@ suppress_duplicates (ct_tracker *t)
   }
 }
 
+/* Ends a listed target: its id is reported dropped, and its last box and
+ * colour are kept for re-identification. */
+static void
+drop (ct_tracker *t, ct_target *tg)
+{
+  if (t->p.reid_timeout > 0)
+    ct_gallery_add (&t->gallery, tg);
+  tg->phase = CT_TARGET_FREE;
+  t->dropped[t->n_dropped++] = tg->id;
+}
+
+/* Where each target was last seen, for re-identification. */
+static void
+remember_seen (ct_tracker *t)
+{
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_target *tg = &t->targets[i];
+    if (tg->phase != CT_TARGET_ACTIVE)
+      continue;
+    if (tg->state == CT_TRACK_TRACKING && tg->misses == 0) {
+      /* The published box's own motion, which a detection's correction
+       * moves too, halved each frame to damp the detector's noise. */
+      float k = 1.0f / (float) (tg->unseen + 1);
+      float dx = (tg->box.x + tg->box.w / 2)
+          - (tg->seen_box.x + tg->seen_box.w / 2);
+      float dy = (tg->box.y + tg->box.h / 2)
+          - (tg->seen_box.y + tg->seen_box.h / 2);
+      tg->seen_vx = 0.5f * tg->seen_vx + 0.5f * k * dx;
+      tg->seen_vy = 0.5f * tg->seen_vy + 0.5f * k * dy;
+      tg->seen_box = tg->box;
+      tg->unseen = 0;
+    } else {
+      tg->unseen++;
+    }
+  }
+}
+
+/* Gives each target confirmed in this frame the id of the lost track it
+ * fits best (ct-reid.h), if any: a dropped one, or a listed one that the
+ * last detection frame missed, which ends here as its id goes on. */
+static void
+reidentify (ct_tracker *t)
+{
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_target *tg = &t->targets[i];
+    if (tg->phase != CT_TARGET_ACTIVE || !tg->reid_pending)
+      continue;
+    tg->reid_pending = false;
+    if (t->p.reid_timeout == 0)
+      continue;
+    double score;
+    int e = ct_gallery_match (&t->gallery, tg, t->p.colour_hold, &score);
+    ct_target *live = NULL;
+    for (int j = 0; j < t->p.max_targets; j++) {
+      ct_target *o = &t->targets[j];
+      if (o == tg || o->phase != CT_TARGET_ACTIVE || o->tentative
+          || o->reid_pending || o->misses == 0)
+        continue;
+      double s = ct_reid_score (tg, o->model, o->seen_box, o->seen_vx,
+          o->seen_vy, o->unseen);
+      if (s >= score) {
+        score = s;
+        live = o;
+      }
+    }
+    if (live != NULL) {
+      tg->id = live->id;
+      live->phase = CT_TARGET_FREE;
+    } else if (e >= 0) {
+      tg->id = t->gallery.entries[e].id;
+      t->gallery.entries[e].id = 0;
+    }
+  }
+}
+
 static bool
 id_less (const void *a, const void *b)
 {
@@ -277,8 +367,11 @@ publish (ct_tracker *t)
     const ct_target *tg = &t->targets[i];
     if (tg->phase != CT_TARGET_ACTIVE || tg->tentative)
       continue;
+    /* A track the last detection frame did not see is lost to the
+     * detector, whatever its corners do: SORT reports only matched tracks. */
+    ct_track_state state = tg->misses > 0 ? CT_TRACK_LOST : tg->state;
     ct_track tr = { tg->id, tg->box, t->p.n_corners, tg->published,
-      tg->confidence, tg->state, tg->age, tg->since_confident };
+      tg->confidence, state, tg->age, tg->since_confident };
     t->tracks[n++] = tr;
   }
   ct_sort (t->tracks, (size_t) n, sizeof *t->tracks, id_less);
@@ -303,6 +396,7 @@ ct_tracker_reset (ct_tracker *t)
     return;
   for (int i = 0; i < t->p.max_targets; i++)
     t->targets[i].phase = CT_TARGET_FREE;
+  ct_gallery_clear (&t->gallery);
   ct_klt_reset (t->klt);
   t->n_tracks = t->n_dropped = 0;
 }
@@ -499,9 +593,13 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
           detections[i].x, detections[i].y);
   t->n_dropped = 0;
   t->n_ignored = 0;
+  ct_gallery_age (&t->gallery, t->p.reid_timeout);
   if (n_detections >= 0) {
+    int n_lapsed;
     int fresh = ct_match_detections (t->targets, t->p.max_targets, &t->p,
-        detections, n_detections, &t->match, t->dropped, &t->n_dropped);
+        detections, n_detections, &t->match, t->lapsed, &n_lapsed);
+    for (int i = 0; i < n_lapsed; i++)
+      drop (t, &t->targets[t->lapsed[i]]);
     int k = 0;
     for (; k < fresh; k++) {
       uint32_t id;
@@ -510,6 +608,7 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
         break;
       ct_target *tg = find_target (t, id);
       tg->tentative = t->p.probation > 1;
+      tg->reid_pending = !tg->tentative;
       tg->hits = 1;
     }
     /* A full tracker starts no more, and reads max_targets detections at
@@ -577,11 +676,11 @@ process_frame (ct_tracker *t, const ct_frame *colour,
   for (int i = 0; i < t->p.max_targets; i++) {
     ct_target *tg = &t->targets[i];
     if (tg->phase == CT_TARGET_ACTIVE && tg->state == CT_TRACK_LOST
-        && tg->lost_streak > t->p.lost_timeout) {
-      tg->phase = CT_TARGET_FREE;
-      t->dropped[t->n_dropped++] = tg->id;
-    }
+        && tg->lost_streak > t->p.lost_timeout)
+      drop (t, tg);
   }
+  remember_seen (t);
+  reidentify (t);
   publish (t);
   t->timing.klt_ms = t1 - t0;
   t->timing.filter_ms = now_ms () - t1;

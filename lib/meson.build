@@ -54,6 +54,7 @@ ct_sources = files(
   'ct-particles.c',
   'ct-pool.c',
   'ct-proposal.c',
+  'ct-reid.c',
   'ct-rng.c',
   'ct-shape.c',
   'ct-sort.c',

@@ -145,6 +145,7 @@ enum
   PROP_PROBATION,
   PROP_DETECTION_IOU,
   PROP_DETECTION_GAIN,
+  PROP_REID_TIMEOUT,
   PROP_STATS,
 };
 
@@ -453,7 +454,8 @@ gst_corner_track_sink_event (GstBaseTransform * trans, GstEvent * event)
 }
 
 /* The boxes of the upstream meta of type into self->detections; -1 when
- * the buffer carries none (no detector output on this frame). */
+ * the buffer carries none and no detector of that type marked it (no
+ * detector output on this frame). */
 static gint
 collect_detections_locked (GstCornerTrack * self, GstBuffer * buf,
     GQuark type)
@@ -469,7 +471,9 @@ collect_detections_locked (GstCornerTrack * self, GstBuffer * buf,
     ct_box b = { roi->x, roi->y, roi->w, roi->h };
     g_array_append_val (self->detections, b);
   }
-  return self->detections->len > 0 ? (gint) self->detections->len : -1;
+  if (self->detections->len > 0 || gst_corner_track_detector_ran (buf, type))
+    return (gint) self->detections->len;
+  return -1;
 }
 
 /* The settings one buffer is tracked and published with, read once under
@@ -655,6 +659,7 @@ static const struct
   {PROP_PROBATION, "probation"},
   {PROP_DETECTION_IOU, "detection_iou"},
   {PROP_DETECTION_GAIN, "detection_gain"},
+  {PROP_REID_TIMEOUT, "reid_timeout"},
 };
 
 static const ct_param_range *
@@ -1157,6 +1162,23 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
       tracker_pspec (PROP_DETECTION_GAIN, "detection-gain", "Detection gain",
           "Share of the way a track's box moves to its detection "
           "(applies at start)"));
+  /**
+   * GstCornerTrack:reid-timeout:
+   *
+   * Frames a lost track's last box, motion and colour are kept. A track
+   * that #GstCornerTrack:detections starts, once confirmed, takes back the
+   * id of the lost one whose colour it matches best (at least
+   * #GstCornerTrack:colour-hold) where that one's last motion can have
+   * taken it, so that ids survive occlusions; so it does from a published
+   * track the last detections missed, which then ends without a
+   * `cornertrack-dropped` message. A dropped id may thus come back within
+   * this many frames. 0: off.
+   */
+  g_object_class_install_property (gobject_class, PROP_REID_TIMEOUT,
+      tracker_pspec (PROP_REID_TIMEOUT, "reid-timeout",
+          "Re-identification timeout",
+          "Frames a lost track is remembered so that a new track can take "
+          "its id back (0: off; applies at start)"));
   /**
    * GstCornerTrack:stats:
    *

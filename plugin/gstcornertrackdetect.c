@@ -27,6 +27,11 @@
  * object that stops becomes background. A moving camera moves the whole
  * background: use `cornertrack auto-init` there instead.
  *
+ * Every buffer also carries a #GstCustomMeta named
+ * `GstCornerTrackDetectorMeta` (`roi-type`, `objects`), even when it found
+ * nothing, so that `cornertrack detections` counts a frame without objects
+ * as one where every track was missed, and not as one the detector skipped.
+ *
  * Each buffer's objects are also posted, with #GstCornerTrackDetect:post-messages,
  * as a `cornertrackdetect` element message: `boxes` (a string of
  * `x,y,w,h` joined by `;`) and `timestamp`.
@@ -48,6 +53,7 @@
 #include "ct-detect.h"
 #include "ct-tracker.h"
 #include "gstcornertrackformats.h"
+#include "gstcornertrackmeta.h"
 
 GST_DEBUG_CATEGORY_STATIC (gst_corner_track_detect_debug);
 #define GST_CAT_DEFAULT gst_corner_track_detect_debug
@@ -188,6 +194,7 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
     gst_buffer_add_video_region_of_interest_meta_id (vf->buffer, type, r.x,
         r.y, r.w, r.h);
   }
+  gst_corner_track_add_detector_meta (vf->buffer, type, (guint) n);
   GST_LOG_OBJECT (self, "%d objects", n);
   if (post)
     post_boxes (self, vf->buffer, o, n);

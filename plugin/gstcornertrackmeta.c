@@ -6,6 +6,45 @@
 
 #include <gst/video/video.h>
 
+/* Registered on first use, by whichever element comes first. */
+static void
+detector_meta_register (void)
+{
+  static gsize done = 0;
+  if (g_once_init_enter (&done)) {
+    static const gchar *tags[] = { NULL };
+    /* No transform function: the default copies the structure. */
+    gst_meta_register_custom (GST_CORNER_TRACK_DETECTOR_META, tags, NULL,
+        NULL, NULL);
+    g_once_init_leave (&done, 1);
+  }
+}
+
+void
+gst_corner_track_add_detector_meta (GstBuffer * buffer, GQuark roi_type,
+    guint objects)
+{
+  detector_meta_register ();
+  GstCustomMeta *m = gst_buffer_add_custom_meta (buffer,
+      GST_CORNER_TRACK_DETECTOR_META);
+  if (m == NULL)
+    return;
+  gst_structure_set (gst_custom_meta_get_structure (m), "roi-type",
+      G_TYPE_STRING, g_quark_to_string (roi_type), "objects", G_TYPE_UINT,
+      objects, NULL);
+}
+
+gboolean
+gst_corner_track_detector_ran (GstBuffer * buffer, GQuark roi_type)
+{
+  detector_meta_register ();
+  GstCustomMeta *m = gst_buffer_get_custom_meta (buffer,
+      GST_CORNER_TRACK_DETECTOR_META);
+  const gchar *type = m ? gst_structure_get_string
+      (gst_custom_meta_get_structure (m), "roi-type") : NULL;
+  return type != NULL && g_quark_try_string (type) == roi_type;
+}
+
 const gchar *
 gst_corner_track_state_name (ct_track_state state)
 {

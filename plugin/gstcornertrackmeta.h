@@ -24,6 +24,20 @@ GstStructure *gst_corner_track_message_new (const ct_track * tracks,
     int n_tracks, GstClockTime timestamp, GstClockTime stream_time,
     GstClockTime running_time, GstClockTime duration, int width, int height);
 
+/* The mark a detector leaves on every buffer it ran on, found or not: a
+ * GstCustomMeta named GstCornerTrackDetectorMeta whose structure holds
+ * `roi-type` (the type of its region-of-interest meta) and `objects` (how
+ * many it wrote). Without it, a buffer that carries no region of interest
+ * cannot tell a detector that found nothing from one that did not run. */
+#define GST_CORNER_TRACK_DETECTOR_META "GstCornerTrackDetectorMeta"
+
+/* Marks buffer (writable) as seen by a detector of roi_type. */
+void gst_corner_track_add_detector_meta (GstBuffer * buffer, GQuark roi_type,
+    guint objects);
+
+/* True when a detector of roi_type marked buffer. */
+gboolean gst_corner_track_detector_ran (GstBuffer * buffer, GQuark roi_type);
+
 G_END_DECLS
 
 #endif

@@ -142,6 +142,58 @@ GST_START_TEST (test_messages)
 
 GST_END_TEST;
 
+/* The ids of the published tracks on buf (cornertrack's roi-type
+ * "object"), in their order, -1 past the end. */
+static gint
+first_track_id (GstBuffer * buf)
+{
+  gpointer state = NULL;
+  GstMeta *m;
+  GQuark q = g_quark_from_string ("object");
+  while ((m = gst_buffer_iterate_meta_filtered (buf, &state,
+              GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE)) != NULL)
+    if (((GstVideoRegionOfInterestMeta *) m)->roi_type == q)
+      return ((GstVideoRegionOfInterestMeta *) m)->id;
+  return -1;
+}
+
+GST_START_TEST (test_id_survives_occlusion)
+{
+  /* The square crosses the scene and is hidden for 12 frames (the detector
+   * finds nothing: its frames still count as detection frames, and the
+   * track is dropped after lost-timeout of them). Where it comes out, the
+   * new track takes its id back; without re-identification it gets a new
+   * one. */
+  gint ids[2][2];
+  for (int reid = 0; reid < 2; reid++) {
+    gchar *props = g_strdup_printf ("! cornertrack detections=motion "
+        "probation=2 lost-timeout=3 reid-timeout=%d", reid ? 50 : 0);
+    GstHarness *h = harness (props);
+    g_free (props);
+    learn (h, 100);
+    for (int f = 0; f < 44; f++) {
+      gboolean hidden = f >= 16 && f < 28;
+      GstBuffer *out;
+      GList *metas = push (h, frame (100 + f, 30 + 4 * f, 100,
+              hidden ? 0 : 40), "motion", &out);
+      g_list_free (metas);
+      gint id = first_track_id (out);
+      if (f == 15)
+        ids[reid][0] = id;
+      if (f == 43)
+        ids[reid][1] = id;
+      gst_buffer_unref (out);
+    }
+    gst_harness_teardown (h);
+  }
+  fail_unless (ids[0][0] > 0 && ids[1][0] > 0);
+  fail_unless (ids[0][1] > 0 && ids[0][1] != ids[0][0],
+      "a new track, a new id: %d then %d", ids[0][0], ids[0][1]);
+  fail_unless_equals_int (ids[1][1], ids[1][0]);
+}
+
+GST_END_TEST;
+
 GST_START_TEST (test_properties)
 {
   /* Ranges refuse bad values; the area bounds stay in order; an empty
@@ -212,6 +264,7 @@ detect_suite (void)
   tcase_add_test (tc, test_moving_square);
   tcase_add_test (tc, test_static_scene);
   tcase_add_test (tc, test_messages);
+  tcase_add_test (tc, test_id_survives_occlusion);
   tcase_add_test (tc, test_properties);
   tcase_add_test (tc, test_bad_format_is_an_error);
   suite_add_tcase (s, tc);

@@ -58,18 +58,25 @@ START_TEST (test_assignment_is_optimal)
 END_TEST
 
 static ct_tracker *
-tracker (int probation)
+tracker_reid (int probation, int reid_timeout)
 {
   ct_params p;
   ct_params_init (&p);
   p.max_targets = 8;
   p.probation = probation;
   p.lost_timeout = 5;
+  p.reid_timeout = reid_timeout;
   ct_rng rng;
   ct_rng_seed (&rng, 2);
   ct_tracker *t;
   ck_assert_int_eq (ct_tracker_new (&p, &rng, &t, NULL), CT_OK);
   return t;
+}
+
+static ct_tracker *
+tracker (int probation)
+{
+  return tracker_reid (probation, 0);
 }
 
 static int
@@ -140,7 +147,8 @@ END_TEST
 START_TEST (test_unconfirmed_track_is_dropped)
 {
   /* Detection frames that find nothing drop a listed track after
-   * lost_timeout (5) of them; frames without a detector (-1) do not. */
+   * lost_timeout (5) of them, and it is lost from the first; frames
+   * without a detector (-1) do not. */
   scene *s = scene_single (1.0f, 0.0f, 1.0f, 0.0f, 0.0f);
   ct_tracker *t = tracker (1);
   ct_box b = scene_truth (s, 0, 0);
@@ -150,7 +158,10 @@ START_TEST (test_unconfirmed_track_is_dropped)
   int dropped_at = -1;
   for (int f = 20; f < 30 && dropped_at < 0; f++) {
     step (t, s, f, NULL, 0);
+    /* Listed, but lost to the detector from its first miss. */
     int n;
+    const ct_track *tr = ct_tracker_get_tracks (t, &n);
+    ck_assert (n == 0 || tr[0].state == CT_TRACK_LOST);
     ct_tracker_get_dropped (t, &n);
     if (n == 1)
       dropped_at = f;
@@ -158,6 +169,78 @@ START_TEST (test_unconfirmed_track_is_dropped)
   ck_assert_int_eq (dropped_at, 25);
   ct_tracker_free (t);
   scene_free (s);
+}
+END_TEST
+
+START_TEST (test_part_of_a_track_starts_nothing)
+{
+  /* A walker split at the waist: his track takes the whole blob, and the
+   * half of him that the detector sees apart starts no second track; a
+   * blob elsewhere does. */
+  scene *s = scene_single (1.0f, 0.0f, 1.0f, 0.0f, 0.0f);
+  ct_tracker *t = tracker (1);
+  for (int f = 0; f < 6; f++) {
+    ct_box whole = scene_truth (s, 0, f), legs = whole;
+    legs.y += whole.h / 2;
+    legs.h = whole.h / 2;
+    ct_box dets[2] = { whole, legs };
+    step (t, s, f, f == 0 ? &whole : dets, f == 0 ? 1 : 2);
+    ck_assert_int_eq (ct_tracker_n_targets (t), 1);
+  }
+  ct_box elsewhere = { 20, 200, 30, 30 };
+  ct_box dets[2] = { scene_truth (s, 0, 6), elsewhere };
+  step (t, s, 6, dets, 2);
+  ck_assert_int_eq (ct_tracker_n_targets (t), 2);
+  ct_tracker_free (t);
+  scene_free (s);
+}
+END_TEST
+
+/* The id of the one listed track after frame f, 0 for none. */
+static uint32_t
+listed_id (ct_tracker *t, scene *s, int f, bool detected)
+{
+  ct_box b = scene_truth (s, 0, f);
+  if (step (t, s, f, &b, detected ? 1 : 0) == 0)
+    return 0;
+  return ct_tracker_get_tracks (t, NULL)[0].id;
+}
+
+START_TEST (test_reid_after_occlusion)
+{
+  /* The detector misses the object for 12 frames: its track is dropped
+   * after lost_timeout (5) of them. When it is seen again, the new track,
+   * confirmed after probation (3), takes the old id back within
+   * reid_timeout, and gets a new one without it or once it has passed. */
+  static const struct
+  {
+    int reid_timeout, hidden;
+    bool same;
+  } cases[] = { {50, 12, true}, {0, 12, false}, {10, 30, false} };
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    scene *s = scene_single (1.0f, 0.5f, 1.0f, 0.0f, 0.0f);
+    ct_tracker *t = tracker_reid (3, cases[k].reid_timeout);
+    int f = 0;
+    uint32_t before = 0, after = 0;
+    for (; f < 10; f++)
+      before = listed_id (t, s, f, true);
+    bool dropped = false;
+    for (int end = f + cases[k].hidden; f < end; f++) {
+      listed_id (t, s, f, false);
+      int n;
+      ct_tracker_get_dropped (t, &n);
+      dropped |= n == 1;
+    }
+    for (int end = f + 3; f < end; f++)
+      after = listed_id (t, s, f, true);
+    ck_assert (dropped);
+    ck_assert_uint_ne (before, 0);
+    ck_assert_uint_ne (after, 0);
+    ck_assert_msg ((after == before) == cases[k].same,
+        "case %zu: id %u, then %u", k, before, after);
+    ct_tracker_free (t);
+    scene_free (s);
+  }
 }
 END_TEST
 
@@ -201,6 +284,8 @@ detections_suite (void)
   tcase_add_test (tc, test_detections_correct_a_drifted_box);
   tcase_add_test (tc, test_tentative_until_probation);
   tcase_add_test (tc, test_unconfirmed_track_is_dropped);
+  tcase_add_test (tc, test_part_of_a_track_starts_nothing);
+  tcase_add_test (tc, test_reid_after_occlusion);
   tcase_add_test (tc, test_bad_detections);
   suite_add_tcase (s, tc);
   return s;

@@ -706,6 +706,61 @@ GST_START_TEST (test_properties)
 
 GST_END_TEST;
 
+GST_START_TEST (test_property_ranges)
+{
+  /* Every tracker field the element exposes offers the library's range and
+   * refuses a value past either end; the detection ones are all there. */
+  GstElement *e = gst_element_factory_make ("cornertrack", NULL);
+  GObjectClass *k = G_OBJECT_GET_CLASS (e);
+  static const gchar *required[] = { "probation", "detection-iou",
+    "detection-gain", "reid-timeout"
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (required); i++)
+    fail_unless (g_object_class_find_property (k, required[i]) != NULL,
+        "no %s", required[i]);
+  int n;
+  const ct_param_range *r = ct_params_ranges (&n);
+  int exposed = 0;
+  for (int i = 0; i < n; i++) {
+    const gchar *field = g_str_has_prefix (r[i].name, "klt.")
+        ? r[i].name + 4 : r[i].name;
+    gchar *name = g_strdelimit (g_strdup (field), "_", '-');
+    GParamSpec *ps = g_object_class_find_property (k, name);
+    if (ps != NULL && (ps->value_type == G_TYPE_INT
+            || ps->value_type == G_TYPE_DOUBLE)) {
+      exposed++;
+      gdouble lo, hi;
+      if (ps->value_type == G_TYPE_INT) {
+        lo = G_PARAM_SPEC_INT (ps)->minimum;
+        hi = G_PARAM_SPEC_INT (ps)->maximum;
+      } else {
+        lo = G_PARAM_SPEC_DOUBLE (ps)->minimum;
+        hi = G_PARAM_SPEC_DOUBLE (ps)->maximum;
+      }
+      fail_unless (lo == r[i].min && hi == r[i].max, "%s: [%g, %g], not "
+          "[%g, %g]", name, lo, hi, r[i].min, r[i].max);
+      gdouble step = ps->value_type == G_TYPE_INT ? 1.0 : 1e-3;
+      for (int end = 0; end < 2; end++) {
+        GValue v = G_VALUE_INIT;
+        g_value_init (&v, ps->value_type);
+        gdouble bad = end ? hi + step : lo - step;
+        if (ps->value_type == G_TYPE_INT)
+          g_value_set_int (&v, (gint) bad);
+        else
+          g_value_set_double (&v, bad);
+        fail_unless (g_param_value_validate (ps, &v), "%s=%g accepted",
+            name, bad);
+        g_value_unset (&v);
+      }
+    }
+    g_free (name);
+  }
+  fail_unless (exposed >= 15, "only %d tracker properties", exposed);
+  gst_object_unref (e);
+}
+
+GST_END_TEST;
+
 static Suite *
 cornertrack_suite (void)
 {
@@ -725,6 +780,7 @@ cornertrack_suite (void)
   tcase_add_test (tc, test_overlay_draws);
   tcase_add_test (tc, test_unsupported_format);
   tcase_add_test (tc, test_properties);
+  tcase_add_test (tc, test_property_ranges);
   suite_add_tcase (s, tc);
   return s;
 }

@@ -159,6 +159,15 @@ typedef struct {
    * counting the track as on its object, redraws the corners inside the
    * detection instead. */
   double detection_gain;
+  /* Re-identification, not in the paper. A listed track that is lost keeps
+   * its last box, motion and colour model for this many frames; a new track
+   * confirmed within them, whose box's colour matches one at least
+   * colour_hold (the Bhattacharyya coefficient of the box models) where
+   * that one's last motion can have taken it, takes that one's id instead
+   * of a new one. So does a new track over a listed track the detector no
+   * longer sees, which then ends. 0 turns it off. 0..100000; 50 (2 s at
+   * 25 fps). */
+  int reid_timeout;
 
   /* Threads for the targets' filter steps, the caller's included; 0 takes
    * the machine's online cores. The tracks do not depend on it: each target

@@ -1,0 +1,97 @@
+"""The peers of the protocol "no initial boxes": a detector and a
+multi-object tracker from PyPI's `trackers` (ByteTrack, SORT), run on every
+frame of a video with nothing given at the start.
+
+Detectors:
+- "MOG2": OpenCV's background subtractor with the settings, morphology and
+  filters of cornertrackdetect's defaults, so that the blobs are the ones
+  cornertrack gets; every blob scores 1, as a blob has no confidence.
+- "HOG": OpenCV's HOG people detector (Dalal and Triggs, 2005); its box is
+  the person inside the 64x128 window, which holds a margin of 16 px on
+  each side of its training people, and its SVM margin is the score.
+
+    auto_peers.py VIDEO LAST DETECTOR TRACKER OUT.txt
+"""
+import sys
+import time
+
+import cv2
+import numpy as np
+
+import ctpeers
+
+MIN_AREA, MIN_FILL = 100, 0.2  # cornertrackdetect's min-area and min-fill
+HOG_MARGIN = 16 / 64, 16 / 128  # of the window, each side (Dalal-Triggs)
+
+
+class Mog2:
+    def __init__(self):
+        self.mog = cv2.createBackgroundSubtractorMOG2(500, 16, True)
+        self.open = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
+        self.close = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9))
+
+    def __call__(self, img):
+        mask = self.mog.apply(img)
+        mask = np.where(mask == 255, 255, 0).astype(np.uint8)
+        mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, self.open)
+        mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, self.close)
+        n, _, stats, _ = cv2.connectedComponentsWithStats(mask, 8)
+        boxes = []
+        for x, y, w, h, area in stats[1:n]:
+            if area >= MIN_AREA and area >= MIN_FILL * w * h:
+                boxes.append((x, y, x + w, y + h))
+        return np.array(boxes, float).reshape(-1, 4), np.ones(len(boxes))
+
+
+class Hog:
+    def __init__(self):
+        self.hog = cv2.HOGDescriptor()
+        self.hog.setSVMDetector(cv2.HOGDescriptor_getDefaultPeopleDetector())
+
+    def __call__(self, img):
+        rects, weights = self.hog.detectMultiScale(
+            img, winStride=(8, 8), padding=(8, 8), scale=1.05)
+        r = np.array(rects, float).reshape(-1, 4)
+        margin = r[:, 2:] * HOG_MARGIN
+        boxes = np.column_stack([r[:, :2] + margin,
+                                 r[:, :2] + r[:, 2:] - margin])
+        return boxes, np.array(weights, float).reshape(-1)
+
+
+def make_tracker(name):
+    from trackers import ByteTrackTracker, SORTTracker
+    return {"ByteTrack": ByteTrackTracker, "SORT": SORTTracker}[name](
+        frame_rate=25.0)
+
+
+def run(video, last, detector, tracker):
+    """MOTChallenge rows (frame, id, x, y, w, h) and the frames per second
+    of detection and tracking together (decoding left out)."""
+    import supervision as sv
+    detect = {"MOG2": Mog2, "HOG": Hog}[detector]()
+    track = make_tracker(tracker)
+    frames = (ctpeers.image_frames(video, last) if "%" in video
+              else ctpeers.video_frames(video, last))
+    rows, busy = [], 0.0
+    for f, img in frames:
+        t0 = time.perf_counter()
+        boxes, scores = detect(img)
+        dets = sv.Detections(xyxy=boxes, confidence=scores,
+                             class_id=np.zeros(len(boxes), int))
+        out = track.update(dets)
+        busy += time.perf_counter() - t0
+        for (x0, y0, x1, y1), tid in zip(out.xyxy, out.tracker_id):
+            if tid >= 0:
+                rows.append((f, int(tid) + 1, x0, y0, x1 - x0, y1 - y0))
+    return rows, last / busy
+
+
+def main():
+    video, last, detector, tracker, out = sys.argv[1:6]
+    rows, fps = run(video, int(last), detector, tracker)
+    ctpeers.write_rows(rows, out)
+    print(f"{detector} + {tracker}: {fps:.1f} fps")
+
+
+if __name__ == "__main__":
+    main()
