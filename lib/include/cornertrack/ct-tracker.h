@@ -46,7 +46,9 @@ typedef enum {
   CT_TRACK_TRACKING,
   CT_TRACK_OCCLUDED, /* half or more of the corners lie in other targets */
   CT_TRACK_LOST      /* too few corners follow features, or the box left the
-                      * image; dropped after lost_timeout such frames */
+                      * image; dropped after lost_timeout such frames. With
+                      * detections, also while the last detection frame
+                      * matched it to none */
 } ct_track_state;
 
 typedef struct {
@@ -121,9 +123,12 @@ ct_status ct_tracker_process (ct_tracker *t, const ct_frame *colour,
  * moved by its last motion), gated at detection_iou. A matched track's box
  * moves detection_gain of the way to its detection, or, under IoU 0.5, its
  * corners are drawn again inside it. A detection that matches none starts
- * a track, listed once probation detections have matched it; a tentative
- * track that a detection frame misses is removed unlisted, and a listed one
- * that more than lost_timeout detection frames miss is dropped.
+ * a track, listed once probation detections have matched it, unless half of
+ * it lies inside a live track's box (a part of what that track follows). A
+ * tentative track that a detection frame misses is removed unlisted; a
+ * listed one is CT_TRACK_LOST from its first missed detection frame, and
+ * dropped after more than lost_timeout of them. A track confirmed now may
+ * take back the id of a lost one (ct_params.reid_timeout).
  * n_detections -1 means the detector did not run on this frame (the frame
  * is tracked only, as by ct_tracker_process); 0 that it found nothing. At
  * most max_targets detections are read. */
@@ -136,7 +141,8 @@ ct_status ct_tracker_process_detections (ct_tracker *t,
 const ct_track *ct_tracker_get_tracks (const ct_tracker *t, int *n_tracks);
 
 /* The ids the last ct_tracker_process() dropped (lost too long), owned by the
- * tracker like the tracks. */
+ * tracker like the tracks. Re-identification may give a dropped id to a new
+ * track within reid_timeout frames. */
 const uint32_t *ct_tracker_get_dropped (const ct_tracker *t, int *n_dropped);
 
 /* How many of the last frame's detections neither matched a track nor
