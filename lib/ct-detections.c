@@ -76,13 +76,14 @@ confirm (ct_target *tg, const ct_params *p, ct_box det, float iou)
 
 int
 ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
-    const ct_box *dets, int n_dets, ct_match_scratch *s, int *lapsed,
-    int *n_lapsed)
+    const ct_box *dets, int n_dets, bool start_only, ct_match_scratch *s,
+    int *lapsed, int *n_lapsed)
 {
   *n_lapsed = 0;
   int rows = 0;
   for (int i = 0; i < n_slots; i++)
-    if (targets[i].phase != CT_TARGET_FREE && rows < s->size / 2)
+    if (targets[i].phase != CT_TARGET_FREE && rows < s->size / 2
+        && (targets[i].tentative || !start_only))
       s->rows[rows++] = i;
   if (n_dets > s->size / 2)
     n_dets = s->size / 2;
@@ -124,8 +125,8 @@ ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
   int fresh = 0;
   for (int c = 0; c < n_dets; c++) {
     bool part = s->taken[c];
-    for (int r = 0; r < rows && !part; r++) {
-      const ct_target *tg = &targets[s->rows[r]];
+    for (int i = 0; i < n_slots && !part; i++) {
+      const ct_target *tg = &targets[i];
       part = tg->phase != CT_TARGET_FREE && tg->misses <= p->lost_timeout
           && ct_box_covered (dets[c], predicted (tg)) >= CT_PART_OF;
     }

@@ -21,7 +21,9 @@ bool ct_match_scratch_alloc (ct_match_scratch *s, int max_targets);
 void ct_match_scratch_release (ct_match_scratch *s);
 
 /* Matches the frame's detections to the live targets of targets[0..n_slots)
- * and corrects, confirms or removes them (ct_params.probation,
+ * (with start_only, to the tentative ones alone: the candidates of
+ * ct-autoinit.h confirm what they started, and leave the rest be) and
+ * corrects, confirms or removes them (ct_params.probation,
  * detection_iou, detection_gain, lost_timeout). A tentative target that the
  * frame misses is freed; the slots of the confirmed ones missed too long
  * are written to lapsed, *n_lapsed of them, for the caller to drop. A
@@ -30,7 +32,7 @@ void ct_match_scratch_release (ct_match_scratch *s);
  * matched none and are not a part of a live target's box. Detections
  * beyond max_targets are ignored (a detector lists the largest first). */
 int ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
-    const ct_box *dets, int n_dets, ct_match_scratch *s, int *lapsed,
-    int *n_lapsed);
+    const ct_box *dets, int n_dets, bool start_only, ct_match_scratch *s,
+    int *lapsed, int *n_lapsed);
 
 #endif

@@ -42,12 +42,14 @@ ct_params_init (ct_params *p)
   p->detection_iou = 0.3;
   p->detection_gain = 0.5;
   p->reid_timeout = 50;
+  p->auto_init = CT_AUTO_INIT_OFF;
   ct_klt_params_init (&p->klt);
 }
 
 /* Enums are read and written as int. */
 _Static_assert (sizeof (ct_estimate) == sizeof (int), "enum as int");
 _Static_assert (sizeof (ct_colour_search) == sizeof (int), "enum as int");
+_Static_assert (sizeof (ct_auto_init) == sizeof (int), "enum as int");
 
 #define INT_FIELD(f, lo, hi) \
   { #f, offsetof (ct_params, f), CT_PARAM_INT, lo, hi }
@@ -85,6 +87,7 @@ static const ct_param_range ranges[] = {
   DOUBLE_FIELD (detection_iou, 1e-6, 1.0),
   DOUBLE_FIELD (detection_gain, 0.0, 1.0),
   INT_FIELD (reid_timeout, 0, 100000),
+  INT_FIELD (auto_init, CT_AUTO_INIT_OFF, CT_AUTO_INIT_MOTION),
   INT_FIELD (klt.max_features, CT_KLT_MAX_FEATURES_MIN,
       CT_KLT_MAX_FEATURES_MAX),
 };

@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "ct-autoinit.h"
 #include "ct-detections.h"
 #include "ct-error-private.h"
 #include "ct-pool.h"
@@ -58,6 +59,7 @@ struct ct_tracker {
   int *lapsed;          /* slots the detections drop this frame */
   int n_ignored, first_ignored; /* the last frame's detections not taken */
   ct_gallery gallery;   /* the lost tracks, for re-identification */
+  ct_autoinit *autoinit; /* the detector-free start, or NULL when off */
 };
 
 static double
@@ -155,6 +157,13 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
     ct_tracker_free (t);
     return ct_error_set (err, CT_ERR_NOMEM, "tracker: out of memory");
   }
+  if (p->auto_init == CT_AUTO_INIT_MOTION) {
+    st = ct_autoinit_new (p, &t->autoinit, err);
+    if (st != CT_OK) {
+      ct_tracker_free (t);
+      return st;
+    }
+  }
   *out = t;
   return CT_OK;
 }
@@ -168,6 +177,7 @@ ct_tracker_free (ct_tracker *t)
     for (int i = 0; i < t->p.max_targets; i++)
       ct_target_release (&t->targets[i]);
   ct_klt_free (t->klt);
+  ct_autoinit_free (t->autoinit);
   ct_pool_free (t->pool);
   for (int w = 0; w < t->n_workers; w++)
     worker_release (&t->workers[w]);
@@ -398,6 +408,8 @@ ct_tracker_reset (ct_tracker *t)
     t->targets[i].phase = CT_TARGET_FREE;
   ct_gallery_clear (&t->gallery);
   ct_klt_reset (t->klt);
+  if (t->autoinit != NULL)
+    ct_autoinit_reset (t->autoinit);
   t->n_tracks = t->n_dropped = 0;
 }
 
@@ -407,6 +419,8 @@ ct_tracker_restart (ct_tracker *t)
   if (t == NULL)
     return;
   ct_klt_reset (t->klt);
+  if (t->autoinit != NULL)
+    ct_autoinit_reset (t->autoinit);
   for (int i = 0; i < t->p.max_targets; i++)
     if (t->targets[i].phase == CT_TARGET_ACTIVE)
       t->targets[i].phase = CT_TARGET_PENDING;
@@ -574,6 +588,35 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
   return ct_tracker_process_detections (t, colour, gray, NULL, -1, err);
 }
 
+/* Matches dets to the targets (ct_match_detections) and starts a tentative
+ * target from each that starts one. */
+static void
+apply_detections (ct_tracker *t, const ct_box *dets, int n_dets,
+    bool start_only)
+{
+  int n_lapsed;
+  int fresh = ct_match_detections (t->targets, t->p.max_targets, &t->p, dets,
+      n_dets, start_only, &t->match, t->lapsed, &n_lapsed);
+  for (int i = 0; i < n_lapsed; i++)
+    drop (t, &t->targets[t->lapsed[i]]);
+  int k = 0;
+  for (; k < fresh; k++) {
+    uint32_t id;
+    if (ct_tracker_add_target (t, &dets[t->match.match[k]], 0, &id, NULL)
+        != CT_OK)
+      break;
+    ct_target *tg = find_target (t, id);
+    tg->tentative = t->p.probation > 1;
+    tg->reid_pending = !tg->tentative;
+    tg->hits = 1;
+  }
+  /* A full tracker starts no more, and reads max_targets detections at
+   * most: the rest are counted for the caller to report. */
+  int read = n_dets < t->p.max_targets ? n_dets : t->p.max_targets;
+  t->n_ignored = (fresh - k) + (n_dets - read);
+  t->first_ignored = k < fresh ? t->match.match[k] : read;
+}
+
 ct_status
 ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
     const ct_gray_view *gray, const ct_box *detections, int n_detections,
@@ -595,28 +638,18 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
   t->n_ignored = 0;
   ct_gallery_age (&t->gallery, t->p.reid_timeout);
   if (n_detections >= 0) {
-    int n_lapsed;
-    int fresh = ct_match_detections (t->targets, t->p.max_targets, &t->p,
-        detections, n_detections, &t->match, t->lapsed, &n_lapsed);
-    for (int i = 0; i < n_lapsed; i++)
-      drop (t, &t->targets[t->lapsed[i]]);
-    int k = 0;
-    for (; k < fresh; k++) {
-      uint32_t id;
-      if (ct_tracker_add_target (t, &detections[t->match.match[k]], 0, &id,
-              NULL) != CT_OK)
-        break;
-      ct_target *tg = find_target (t, id);
-      tg->tentative = t->p.probation > 1;
-      tg->reid_pending = !tg->tentative;
-      tg->hits = 1;
-    }
-    /* A full tracker starts no more, and reads max_targets detections at
-     * most: the rest are counted for the caller to report. */
-    int read = n_detections < t->p.max_targets ? n_detections
-        : t->p.max_targets;
-    t->n_ignored = (fresh - k) + (n_detections - read);
-    t->first_ignored = k < fresh ? t->match.match[k] : read;
+    apply_detections (t, detections, n_detections, false);
+  } else if (t->autoinit != NULL) {
+    const ct_box *found;
+    int n_found;
+    st = ct_autoinit_search (t->autoinit, gray, &found, &n_found, err);
+    if (st != CT_OK)
+      return st;
+    if (n_found >= 0)
+      apply_detections (t, found, n_found, true);
+    /* The caller gave no detection: none of these is the caller's to
+     * report. */
+    t->n_ignored = 0;
   }
   return process_frame (t, colour, gray, err);
 }

@@ -38,6 +38,7 @@ threads_dep = dependency('threads')
 
 ct_sources = files(
   'ct-associate.c',
+  'ct-autoinit.c',
   'ct-box.c',
   'ct-camera.c',
   'ct-colour.c',

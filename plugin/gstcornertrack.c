@@ -146,6 +146,7 @@ enum
   PROP_DETECTION_IOU,
   PROP_DETECTION_GAIN,
   PROP_REID_TIMEOUT,
+  PROP_AUTO_INIT,
   PROP_STATS,
 };
 
@@ -660,6 +661,7 @@ static const struct
   {PROP_DETECTION_IOU, "detection_iou"},
   {PROP_DETECTION_GAIN, "detection_gain"},
   {PROP_REID_TIMEOUT, "reid_timeout"},
+  {PROP_AUTO_INIT, "auto_init"},
 };
 
 static const ct_param_range *
@@ -864,6 +866,23 @@ gst_corner_track_colour_search_get_type (void)
   return type;
 }
 
+GType
+gst_corner_track_auto_init_get_type (void)
+{
+  static gsize type = 0;
+  static const GEnumValue values[] = {
+    {CT_AUTO_INIT_OFF, "Only targets, add-target and detections", "off"},
+    {CT_AUTO_INIT_MOTION,
+        "Also groups of features that move unlike the camera", "motion"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&type)) {
+    GType t = g_enum_register_static ("GstCornerTrackAutoInit", values);
+    g_once_init_leave (&type, t);
+  }
+  return type;
+}
+
 static void
 gst_corner_track_class_init (GstCornerTrackClass * klass)
 {
@@ -874,6 +893,7 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
   ct_params def;
   ct_params_init (&def);
   gst_type_mark_as_plugin_api (GST_TYPE_CORNER_TRACK_COLOUR_SEARCH, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_CORNER_TRACK_AUTO_INIT, 0);
 
   gobject_class->set_property = gst_corner_track_set_property;
   gobject_class->get_property = gst_corner_track_get_property;
@@ -1162,6 +1182,24 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
       tracker_pspec (PROP_DETECTION_GAIN, "detection-gain", "Detection gain",
           "Share of the way a track's box moves to its detection "
           "(applies at start)"));
+  /**
+   * GstCornerTrack:auto-init:
+   *
+   * `motion` starts targets with no detector and no boxes, as the paper
+   * suggests (sec. 4.3), for moving cameras where background subtraction
+   * cannot work: every 5th frame the whole frame's KLT features are
+   * followed from the 5th frame before, those that move unlike the camera
+   * (the image's dominant motion) are grouped where their windows overlap
+   * and their motions agree, and a group of #GstCornerTrack:n-corners / 2
+   * features or more that persists over #GstCornerTrack:probation such
+   * searches, outside every live track, starts one. Buffers that carry
+   * #GstCornerTrack:detections do not search.
+   */
+  g_object_class_install_property (gobject_class, PROP_AUTO_INIT,
+      g_param_spec_enum ("auto-init", "Automatic start",
+          "Start targets from features that move unlike the camera "
+          "(applies at start)", GST_TYPE_CORNER_TRACK_AUTO_INIT,
+          def.auto_init, TRACKER_FLAGS));
   /**
    * GstCornerTrack:reid-timeout:
    *

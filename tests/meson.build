@@ -5,6 +5,7 @@ scene_dep = declare_dependency(link_with : scene_lib,
   dependencies : [cornertrack_internal_dep])
 
 lib_tests = {
+  'autoinit' : ['test-autoinit.c'],
   'detect' : ['test-detect.c'],
   'detections' : ['test-detections.c'],
   'klt' : ['test-klt.c'],

@@ -713,7 +713,7 @@ GST_START_TEST (test_property_ranges)
   GstElement *e = gst_element_factory_make ("cornertrack", NULL);
   GObjectClass *k = G_OBJECT_GET_CLASS (e);
   static const gchar *required[] = { "probation", "detection-iou",
-    "detection-gain", "reid-timeout"
+    "detection-gain", "reid-timeout", "auto-init"
   };
   for (guint i = 0; i < G_N_ELEMENTS (required); i++)
     fail_unless (g_object_class_find_property (k, required[i]) != NULL,
@@ -756,6 +756,19 @@ GST_START_TEST (test_property_ranges)
     g_free (name);
   }
   fail_unless (exposed >= 15, "only %d tracker properties", exposed);
+  /* auto-init takes its two values and refuses others. */
+  GParamSpec *ps = g_object_class_find_property (k, "auto-init");
+  GValue v = G_VALUE_INIT;
+  g_value_init (&v, ps->value_type);
+  g_value_set_enum (&v, CT_AUTO_INIT_MOTION);
+  fail_if (g_param_value_validate (ps, &v));
+  g_value_set_enum (&v, CT_AUTO_INIT_MOTION + 1);
+  fail_unless (g_param_value_validate (ps, &v));
+  g_value_unset (&v);
+  gint mode;
+  gst_util_set_object_arg (G_OBJECT (e), "auto-init", "motion");
+  g_object_get (e, "auto-init", &mode, NULL);
+  fail_unless_equals_int (mode, CT_AUTO_INIT_MOTION);
   gst_object_unref (e);
 }
 

@@ -188,6 +188,21 @@ rc, text = run("--input", clip, "--output", path, "--detect",
                "--detect-prop", "min-area=-3")
 expect("bad detector property", rc, text, lambda c: c > 0, "min-area=-3")
 
+# The detector-free start: no --init either; the tracks start from moving
+# features, also before --from, and keep their own ids.
+path = os.path.join(work, "auto.txt")
+rc, text = run("--input", clip, "--output", path, "--prop", "auto-init=motion",
+               "--from", "40", "--to", "120")
+expect("auto-init without --init", rc, text, lambda c: c == 0, "frames")
+rows = [line.split(",") for line in open(path)] if rc == 0 else []
+if not rows or min(int(r[0]) for r in rows) < 40:
+    failures.append("auto-init rows")
+    print("FAIL: auto-init rows", rows[:3])
+else:
+    print(f"ok: {len(rows)} rows from moving features, frames 40-120")
+rc, text = run("--input", clip, "--output", path, "--prop", "auto-init=off")
+expect("auto-init=off needs --init", rc, text, lambda c: c > 0, "--init")
+
 # Without the plugin: a message that says where to look.
 bare = dict(os.environ, GST_PLUGIN_PATH_1_0=work, GST_PLUGIN_PATH=work,
             GST_REGISTRY_1_0=os.path.join(work, "bare-registry.dat"))

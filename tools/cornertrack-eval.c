@@ -5,6 +5,11 @@
  *   cornertrack-eval --input PATH --init INIT.txt --output TRACKS.txt
  *       [--from N] [--to N] [--prop NAME=VALUE ...] [--video OUT.avi]
  *
+ * Without --init, the tracks start by themselves: from cornertrackdetect
+ * with --detect, or from moving features with --prop auto-init=motion;
+ * every frame from the first is then tracked, and --from only limits the
+ * rows written.
+ *
  * PATH is anything decodebin plays, or, when no file has that name, an
  * image pattern such as img/%04d.jpg (first index 1, or --from). */
 #include <stdio.h>
@@ -23,9 +28,9 @@ typedef struct
   GArray *init;        /* ct_eval_init, by frame */
   guint next_init;
   GHashTable *ids;     /* track id -> the init file's id (any, 0 too) */
-  gboolean detect;     /* cornertrackdetect starts the tracks: they keep
-                        * their own ids, and frames before --from feed its
-                        * background too */
+  gboolean automatic;  /* the tracks start by themselves (--detect or
+                        * auto-init): they keep their own ids, and frames
+                        * before --from are tracked too */
   int from, to;
   int frame;           /* 1-based index of the frame at the tracker's sink */
   int width, height;
@@ -37,6 +42,19 @@ typedef struct
 
 static void
 fail (eval * ev, const char *fmt, ...) G_GNUC_PRINTF (2, 3);
+
+/* True when props start targets by themselves: an auto-init other than
+ * off. */
+static gboolean
+auto_init_set (gchar ** props)
+{
+  for (gchar ** p = props; p != NULL && *p != NULL; p++)
+    if (g_str_has_prefix (*p, "auto-init=")
+        && g_strcmp0 (*p + strlen ("auto-init="), "off") != 0
+        && g_strcmp0 (*p + strlen ("auto-init="), "0") != 0)
+      return TRUE;
+  return FALSE;
+}
 
 static void
 fail (eval * ev, const char *fmt, ...)
@@ -73,7 +91,7 @@ on_sink_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
 {
   eval *ev = data;
   ev->frame++;
-  if (ev->frame < ev->from && !ev->detect)
+  if (ev->frame < ev->from && !ev->automatic)
     return GST_PAD_PROBE_DROP;
   if (ev->to > 0 && ev->frame > ev->to) {
     if (ev->frame == ev->to + 1)
@@ -137,7 +155,7 @@ on_src_buffer (GstPad * pad, GstPadProbeInfo * info, gpointer data)
     gpointer gt;
     if (!g_hash_table_lookup_extended (ev->ids, GINT_TO_POINTER (roi->id),
             NULL, &gt)) {
-      if (!ev->detect)
+      if (!ev->automatic)
         continue;
       gt = GINT_TO_POINTER (roi->id);
     }
@@ -553,9 +571,10 @@ main (int argc, char **argv)
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
     goto out;
   }
-  if (input == NULL || output == NULL || (init_path == NULL && !detect)) {
+  gboolean automatic = detect || auto_init_set (props);
+  if (input == NULL || output == NULL || (init_path == NULL && !automatic)) {
     fprintf (stderr, "cornertrack-eval: --input, --output and --init (or "
-        "--detect) are required (see --help)\n");
+        "--detect, or --prop auto-init=motion) are required (see --help)\n");
     goto out;
   }
   if (detect_props != NULL && !detect) {
@@ -570,20 +589,21 @@ main (int argc, char **argv)
   ev.from = from;
   ev.to = to;
   ev.keep_lost = keep_lost;
-  ev.detect = detect;
+  ev.automatic = automatic;
   ev.init = init_path != NULL ? ct_eval_read_init (init_path, from, to, &err)
       : g_array_new (FALSE, FALSE, sizeof (ct_eval_init));
   if (ev.init == NULL) {
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
     goto out;
   }
-  if (!build_pipeline (&ev, input, detect ? 1 : from, detect, video, &err)) {
+  if (!build_pipeline (&ev, input, automatic ? 1 : from, detect, video,
+          &err)) {
     fprintf (stderr, "cornertrack-eval: %s\n", err->message);
     rc = 1;
     goto out;
   }
-  /* An image sequence starts at --from already (at 1 with a detector). */
-  if (!g_file_test (input, G_FILE_TEST_IS_REGULAR) && !detect)
+  /* An image sequence starts at --from already (at 1 when automatic). */
+  if (!g_file_test (input, G_FILE_TEST_IS_REGULAR) && !automatic)
     ev.frame = from - 1;
   if (!set_properties (ev.tracker, props, "--prop")
       || (ev.detector && !set_properties (ev.detector, detect_props,

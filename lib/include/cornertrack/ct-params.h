@@ -32,6 +32,12 @@ typedef enum {
   CT_COLOUR_SEARCH_ALWAYS  /* mean shift from the corners' box every frame */
 } ct_colour_search;
 
+/* How targets start without a detector (ct_params.auto_init). */
+typedef enum {
+  CT_AUTO_INIT_OFF,   /* only from the caller and from detections */
+  CT_AUTO_INIT_MOTION /* from features that move unlike the camera */
+} ct_auto_init;
+
 typedef struct {
   /* Corners per target, nx/2 in the paper: 8 (a 16-dimensional state).
    * 1..32. */
@@ -168,6 +174,20 @@ typedef struct {
    * longer sees, which then ends. 0 turns it off. 0..100000; 50 (2 s at
    * 25 fps). */
   int reid_timeout;
+  /* Not in the paper's experiments, its own suggestion (sec. 4.3). MOTION:
+   * every 5th frame, a KLT pass of its own follows the whole frame's
+   * features from the 5th frame before; those that moved, relative to the
+   * camera (the image's dominant motion), by more than twice
+   * klt.fb_threshold are linked when their LK windows overlap and their
+   * motions agree within the same, and a linked group of n_corners / 2
+   * features or more is a candidate box (their bounds, grown by half a
+   * window). Candidates are matched to the tentative targets they start
+   * like detections (probation, detection_iou): a group that persists over
+   * probation searches, and that no live target's box holds half of,
+   * becomes a listed target. Only frames without detections search. For
+   * moving cameras, where background subtraction cannot work. OFF, the
+   * default. */
+  ct_auto_init auto_init;
 
   /* Threads for the targets' filter steps, the caller's included; 0 takes
    * the machine's online cores. The tracks do not depend on it: each target
