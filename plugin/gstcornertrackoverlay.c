@@ -50,6 +50,7 @@ enum
   PROP_LINE_WIDTH,
   PROP_TRAIL_LENGTH,
   PROP_DRAW_CORNERS,
+  PROP_ROI_TYPE,
 };
 
 typedef struct
@@ -71,6 +72,7 @@ struct _GstCornerTrackOverlay
   gint line_width;
   gint trail_length;
   gboolean draw_corners;
+  GQuark roi_type;      /* 0: every type */
 
   /* Streaming thread only. */
   GHashTable *trails;   /* id -> trail */
@@ -239,6 +241,7 @@ gst_corner_track_overlay_transform_frame_ip (GstVideoFilter * filter,
   GST_OBJECT_LOCK (self);
   gint lw = self->line_width, trail_length = self->trail_length;
   gboolean corners = self->draw_corners;
+  GQuark type = self->roi_type;
   GST_OBJECT_UNLOCK (self);
 
   self->frame++;
@@ -249,6 +252,8 @@ gst_corner_track_overlay_transform_frame_ip (GstVideoFilter * filter,
   while ((m = gst_buffer_iterate_meta_filtered (f->buffer, &state,
               GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE)) != NULL) {
     GstVideoRegionOfInterestMeta *roi = (GstVideoRegionOfInterestMeta *) m;
+    if (type != 0 && roi->roi_type != type)
+      continue;
     /* Meta without an id still gets a colour of its own. */
     gint id = roi->id != 0 ? roi->id : -(++index);
     colour col = colour_for (f, id);
@@ -313,6 +318,12 @@ gst_corner_track_overlay_set_property (GObject * object, guint prop_id,
     case PROP_DRAW_CORNERS:
       self->draw_corners = g_value_get_boolean (value);
       break;
+    case PROP_ROI_TYPE:
+    {
+      const gchar *type = g_value_get_string (value);
+      self->roi_type = type && type[0] ? g_quark_from_string (type) : 0;
+    }
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -335,6 +346,10 @@ gst_corner_track_overlay_get_property (GObject * object, guint prop_id,
       break;
     case PROP_DRAW_CORNERS:
       g_value_set_boolean (value, self->draw_corners);
+      break;
+    case PROP_ROI_TYPE:
+      g_value_set_string (value, self->roi_type
+          ? g_quark_to_string (self->roi_type) : "");
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -392,6 +407,19 @@ gst_corner_track_overlay_class_init (GstCornerTrackOverlayClass * klass)
       g_param_spec_boolean ("draw-corners", "Draw corners",
           "Draw a cross on each corner of cornertrack tracks",
           DEFAULT_DRAW_CORNERS, G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+          GST_PARAM_MUTABLE_PLAYING));
+
+  /**
+   * GstCornerTrackOverlay:roi-type:
+   *
+   * Draw only the region-of-interest meta of this type, e.g. `object` for
+   * cornertrack's tracks and not the `motion` detections they came from.
+   * Empty: every type.
+   */
+  g_object_class_install_property (gobject_class, PROP_ROI_TYPE,
+      g_param_spec_string ("roi-type", "ROI type",
+          "Draw only region-of-interest meta of this type (empty: all)", "",
+          G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
           GST_PARAM_MUTABLE_PLAYING));
 
   gst_element_class_add_static_pad_template (element_class, &sink_template);

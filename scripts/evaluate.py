@@ -3,10 +3,14 @@
 plots (docs/eval/). Every sequence folder there is found by itself
 (ctscore.discover). Single targets also get CMT (../shared/peers/cmt.py), and
 cornertrack runs twice: with its defaults and as the paper's filter alone
-(colour-search=off). Run it through scripts/evaluate.sh, which builds the
-project and prepares the Python packages.
+(colour-search=off). Multi-target sequences are also run by the protocol
+"no initial boxes": cornertrack starts its own tracks, from cornertrackdetect
+and from moving features (auto-init=motion), beside detector and tracker
+pairs from PyPI's `trackers` (scripts/auto_peers.py). Run it through
+scripts/evaluate.sh, which builds the project and prepares the Python
+packages.
 
-    evaluate.py [--peers KCF,CSRT,...] [--no-cmt] [--only SEQ,...]
+    evaluate.py [--peers KCF,CSRT,...] [--no-cmt] [--no-auto] [--only SEQ,...]
                 [--out DIR] [--report FILE]
 """
 import argparse
@@ -19,6 +23,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import auto_peers  # noqa: E402
 import ctpeers  # noqa: E402
 import ctscore  # noqa: E402
 import track_all  # noqa: E402
@@ -29,6 +34,13 @@ CMT = os.path.join(ROOT, "..", "shared", "peers", "cmt.py")
 # cornertrack's rows in the report: the defaults, and the paper's filter.
 VARIANTS = {"cornertrack": (), "cornertrack colour-search=off":
             ("colour-search=off",)}
+# The protocol "no initial boxes": how cornertrack starts, and its peers.
+AUTO_VARIANTS = {"cornertrack, cornertrackdetect": ("--detect",),
+                 "cornertrack, auto-init=motion":
+                 ("--prop", "auto-init=motion")}
+AUTO_PEERS = [("MOG2", "ByteTrack"), ("MOG2", "SORT"), ("HOG", "ByteTrack"),
+              ("HOG", "SORT")]
+AUTO = "no initial boxes"
 
 
 def cmt(base, n, out_dir, name):
@@ -135,6 +147,33 @@ NAMES = {
 }
 
 
+def automatic(name, out_dir):
+    """The protocol "no initial boxes" on one multi-target sequence: every
+    frame from the first, nothing given; fps of detection and tracking."""
+    folder, video, last = ctscore.MULTI[name]
+    base = os.path.join(ctscore.DATA, folder)
+    gt, inp = os.path.join(base, "gt.txt"), os.path.join(base, video)
+    results = {}
+    for label, args in AUTO_VARIANTS.items():
+        tracks = os.path.join(out_dir, f"{name}-auto-{args[-1]}.txt")
+        stdout = track_all.run(inp, None, tracks, last, args=args)
+        m = re.search(r"pipeline ([0-9.]+) fps", stdout)
+        results[label] = dict(ctscore.mot_figures(gt, tracks, last),
+                              fps=float(m.group(1)))
+    try:
+        import trackers  # noqa: F401
+    except ImportError:
+        print("evaluate: no `trackers` package, no peer pairs", flush=True)
+        return results
+    for detector, tracker in AUTO_PEERS:
+        rows, fps = auto_peers.run(inp, last, detector, tracker)
+        path = os.path.join(out_dir, f"{name}-auto-{detector}-{tracker}.txt")
+        ctpeers.write_rows(rows, path)
+        results[f"{detector} + {tracker}"] = dict(
+            ctscore.mot_figures(gt, path, last), fps=fps)
+    return results
+
+
 def shown(tracker):
     """cornertrack's rows in bold."""
     return f"**{tracker}**" if tracker.startswith("cornertrack") else tracker
@@ -143,7 +182,8 @@ def shown(tracker):
 def summary(report):
     """One table over the whole set: each tracker's mean and worst success
     AUC over the single targets and how many it leads, then MOTA, IDF1 and
-    ID switches on each multi-target sequence."""
+    ID switches on each multi-target sequence, with initial boxes and
+    without."""
     singles = [s for s in ctscore.SINGLE if s in report]
     trackers = sorted({t for s in singles for t in report[s]})
     out = ["| tracker | mean success AUC | worst | sequences led (of "
@@ -172,6 +212,13 @@ def summary(report):
             name = shown(t)
             out.append(f"| {name} | {v['mota']:.3f} | {v['idf1']:.3f} | "
                        f"{v['num_switches']:.0f} |")
+    for seq, r in report.get(AUTO, {}).items():
+        out += ["", f"{seq}, {AUTO} (fps: detection and tracking):", "",
+                "| tracker | MOTA | IDF1 | ID switches | fps |",
+                "|---|---|---|---|---|"]
+        for t, v in sorted(r.items(), key=lambda kv: -kv[1]["mota"]):
+            out.append(f"| {shown(t)} | {v['mota']:.3f} | {v['idf1']:.3f} | "
+                       f"{v['num_switches']:.0f} | {v['fps']:.1f} |")
     return out
 
 
@@ -226,6 +273,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--peers", default=",".join(ALL_PEERS))
     ap.add_argument("--no-cmt", dest="cmt", action="store_false")
+    ap.add_argument("--no-auto", dest="auto", action="store_false",
+                    help="leave out the protocol without initial boxes")
     ap.add_argument("--only", help="comma-separated sequences, for a check")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "eval"))
     ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "eval"))
@@ -250,7 +299,18 @@ def main():
             continue
         print(f"evaluate: {name}", flush=True)
         report[name] = multi(name, peers, args.out)
+        if args.auto:
+            print(f"evaluate: {name}, {AUTO}", flush=True)
+            report.setdefault(AUTO, {})[name] = automatic(name, args.out)
     path = os.path.join(args.figures, "results.json")
+    if only and os.path.exists(path):
+        # A partial run updates its sequences in the last whole one.
+        with open(path) as f:
+            last = json.load(f)
+        auto = dict(last.get(AUTO, {}), **report.pop(AUTO, {}))
+        report = dict(last, **report)
+        if auto:
+            report[AUTO] = auto
     with open(path, "w") as f:
         json.dump(report, f, indent=1, sort_keys=True)
     if args.report:

@@ -20,13 +20,16 @@ import ctscore  # noqa: E402
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), ".."))
 
 
-def run(inp, init, out, last, props=(), binary=None, plugins=None):
-    """cornertrack-eval on one input; returns its stdout, raises on failure."""
+def run(inp, init, out, last, props=(), binary=None, plugins=None,
+        args=()):
+    """cornertrack-eval on one input; returns its stdout, raises on failure.
+    init None: the tracks start by themselves (args such as --detect)."""
     env = dict(os.environ)
     env["GST_PLUGIN_PATH"] = plugins or os.path.join(ROOT, "build", "plugin")
     cmd = [binary or os.path.join(ROOT, "build", "tools", "cornertrack-eval"),
-           "--input", inp, "--init", init, "--output", out, "--to",
-           str(last)]
+           "--input", inp, "--output", out, "--to", str(last), *args]
+    if init is not None:
+        cmd += ["--init", init]
     for p in props:
         cmd += ["--prop", p]
     r = subprocess.run(cmd, env=env, capture_output=True, text=True)

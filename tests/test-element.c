@@ -651,6 +651,37 @@ GST_START_TEST (test_unsupported_format)
 
 GST_END_TEST;
 
+GST_START_TEST (test_overlay_roi_type)
+{
+  /* roi-type=object draws cornertrack's tracks, not the motion meta of a
+   * detector; the default draws both. */
+  scene *s = one_object (W, H, 1.0f);
+  ct_box b = { 40, 40, 60, 50 };
+  for (int filtered = 0; filtered < 2; filtered++) {
+    GstHarness *h = gst_harness_new_parse (filtered
+        ? "cornertrackoverlay roi-type=object" : "cornertrackoverlay");
+    set_caps (h, GST_VIDEO_FORMAT_RGB, W, H);
+    GstBuffer *in = scene_buffer (s, 0, GST_VIDEO_FORMAT_RGB, W, H);
+    add_roi (in, "motion", b);
+    GstBuffer *ref = gst_buffer_copy_deep (in);
+    GstBuffer *out = gst_harness_push_and_pull (h, in);
+    GstMapInfo a, c;
+    gst_buffer_map (ref, &a, GST_MAP_READ);
+    gst_buffer_map (out, &c, GST_MAP_READ);
+    gboolean same = a.size == c.size && memcmp (a.data, c.data, a.size) == 0;
+    gst_buffer_unmap (ref, &a);
+    gst_buffer_unmap (out, &c);
+    fail_unless (same == filtered, "roi-type %s: drawn %d",
+        filtered ? "object" : "(all)", !same);
+    gst_buffer_unref (out);
+    gst_buffer_unref (ref);
+    gst_harness_teardown (h);
+  }
+  scene_free (s);
+}
+
+GST_END_TEST;
+
 GST_START_TEST (test_properties)
 {
   /* Defaults are the library's, and every tracker property lands in its
@@ -791,6 +822,7 @@ cornertrack_suite (void)
   tcase_add_test (tc, test_init_from_meta);
   tcase_add_test (tc, test_detections_probation);
   tcase_add_test (tc, test_overlay_draws);
+  tcase_add_test (tc, test_overlay_roi_type);
   tcase_add_test (tc, test_unsupported_format);
   tcase_add_test (tc, test_properties);
   tcase_add_test (tc, test_property_ranges);

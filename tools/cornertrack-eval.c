@@ -351,6 +351,10 @@ add_sink (GstBin * bin, GstElement * tracker, const gchar * video,
     return sink != NULL;
   }
   GstElement *e = append (bin, tracker, "cornertrackoverlay", error);
+  /* The tracks, not the detections they came from. */
+  if (e != NULL)
+    g_object_bind_property (tracker, "roi-type", e, "roi-type",
+        G_BINDING_SYNC_CREATE);
   e = e ? append (bin, e, "videoconvert", error) : NULL;
   GstElement *enc = e ? append (bin, e, "avenc_msmpeg4", error) : NULL;
   if (enc != NULL) {
