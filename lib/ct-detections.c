@@ -50,7 +50,8 @@ predicted (const ct_target *tg)
 
 /* A detection whose area lies at least this much inside a track's box is a
  * part of what the track follows (a walker split at the waist), not a new
- * object. */
+ * object; and a track that lies this much inside a detection is a part of
+ * what the detection shows. */
 #define CT_PART_OF 0.5f
 
 static void
@@ -62,6 +63,12 @@ confirm (ct_target *tg, const ct_params *p, ct_box det, float iou)
     tg->tentative = false;
     tg->reid_pending = true;
   }
+  /* Inside a blob that can hold two of it, a listed track is one of a group
+   * the detector merged: seen, and left where its corners put it. */
+  if (iou < CT_REDRAW_IOU && !tg->tentative
+      && ct_box_covered (tg->box, det) >= CT_PART_OF
+      && det.w * det.h > 2 * tg->box.w * tg->box.h)
+    return;
   if (iou < CT_REDRAW_IOU) {
     tg->box = det;
     tg->phase = CT_TARGET_PENDING;
