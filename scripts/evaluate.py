@@ -10,8 +10,11 @@ pairs from PyPI's `trackers` (scripts/auto_peers.py). Run it through
 scripts/evaluate.sh, which builds the project and prepares the Python
 packages.
 
-    evaluate.py [--peers KCF,CSRT,...] [--no-cmt] [--no-auto] [--only SEQ,...]
-                [--out DIR] [--report FILE]
+    evaluate.py [--peers KCF,CSRT,...] [--no-cmt] [--no-auto | --auto-only]
+                [--only SEQ,...] [--out DIR] [--report FILE]
+
+A run with --only or --auto-only updates its sequences in the last whole
+run's results (docs/eval/results.json) and the report.
 """
 import argparse
 import json
@@ -155,7 +158,8 @@ def automatic(name, out_dir):
     gt, inp = os.path.join(base, "gt.txt"), os.path.join(base, video)
     results = {}
     for label, args in AUTO_VARIANTS.items():
-        tracks = os.path.join(out_dir, f"{name}-auto-{args[-1]}.txt")
+        slug = label.split(", ")[1].replace("=", "-")
+        tracks = os.path.join(out_dir, f"{name}-auto-{slug}.txt")
         stdout = track_all.run(inp, None, tracks, last, args=args)
         m = re.search(r"pipeline ([0-9.]+) fps", stdout)
         results[label] = dict(ctscore.mot_figures(gt, tracks, last),
@@ -275,6 +279,8 @@ def main():
     ap.add_argument("--no-cmt", dest="cmt", action="store_false")
     ap.add_argument("--no-auto", dest="auto", action="store_false",
                     help="leave out the protocol without initial boxes")
+    ap.add_argument("--auto-only", action="store_true",
+                    help="only the protocol without initial boxes")
     ap.add_argument("--only", help="comma-separated sequences, for a check")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "eval"))
     ap.add_argument("--figures", default=os.path.join(ROOT, "docs", "eval"))
@@ -287,7 +293,7 @@ def main():
     report = {}
     only = set(args.only.split(",")) if args.only else None
     for name in ctscore.SINGLE:
-        if only and name not in only:
+        if (only and name not in only) or args.auto_only:
             continue
         print(f"evaluate: {name}", flush=True)
         r = single(name, peers, args.out, args.cmt and os.path.exists(CMT))
@@ -297,13 +303,14 @@ def main():
     for name in ctscore.MULTI:
         if only and name not in only:
             continue
-        print(f"evaluate: {name}", flush=True)
-        report[name] = multi(name, peers, args.out)
-        if args.auto:
+        if not args.auto_only:
+            print(f"evaluate: {name}", flush=True)
+            report[name] = multi(name, peers, args.out)
+        if args.auto or args.auto_only:
             print(f"evaluate: {name}, {AUTO}", flush=True)
             report.setdefault(AUTO, {})[name] = automatic(name, args.out)
     path = os.path.join(args.figures, "results.json")
-    if only and os.path.exists(path):
+    if (only or args.auto_only) and os.path.exists(path):
         # A partial run updates its sequences in the last whole one.
         with open(path) as f:
             last = json.load(f)
