@@ -104,3 +104,64 @@ ct_gallery_match (const ct_gallery *g, const ct_target *fresh,
   }
   return best;
 }
+
+void
+ct_remember_seen (ct_target *targets, int n_slots)
+{
+  for (int i = 0; i < n_slots; i++) {
+    ct_target *tg = &targets[i];
+    if (tg->phase != CT_TARGET_ACTIVE)
+      continue;
+    if (tg->state == CT_TRACK_TRACKING && tg->misses == 0) {
+      /* The published box's own motion, which a detection's correction
+       * moves too, halved each frame to damp the detector's noise. */
+      float k = 1.0f / (float) (tg->unseen + 1);
+      float dx = (tg->box.x + tg->box.w / 2)
+          - (tg->seen_box.x + tg->seen_box.w / 2);
+      float dy = (tg->box.y + tg->box.h / 2)
+          - (tg->seen_box.y + tg->seen_box.h / 2);
+      tg->seen_vx = 0.5f * tg->seen_vx + 0.5f * k * dx;
+      tg->seen_vy = 0.5f * tg->seen_vy + 0.5f * k * dy;
+      tg->seen_box = tg->box;
+      tg->unseen = 0;
+    } else {
+      tg->unseen++;
+    }
+  }
+}
+
+void
+ct_reidentify (ct_target *targets, int n_slots, ct_gallery *g,
+    const ct_params *p)
+{
+  for (int i = 0; i < n_slots; i++) {
+    ct_target *tg = &targets[i];
+    if (tg->phase != CT_TARGET_ACTIVE || !tg->reid_pending)
+      continue;
+    tg->reid_pending = false;
+    if (p->reid_timeout == 0)
+      continue;
+    double score;
+    int e = ct_gallery_match (g, tg, p->colour_hold, &score);
+    ct_target *live = NULL;
+    for (int j = 0; j < n_slots; j++) {
+      ct_target *o = &targets[j];
+      if (o == tg || o->phase != CT_TARGET_ACTIVE || o->tentative
+          || o->reid_pending || o->misses == 0)
+        continue;
+      double s = ct_reid_score (tg, o->model, o->seen_box, o->seen_vx,
+          o->seen_vy, o->unseen);
+      if (s >= score) {
+        score = s;
+        live = o;
+      }
+    }
+    if (live != NULL) {
+      tg->id = live->id;
+      live->phase = CT_TARGET_FREE;
+    } else if (e >= 0) {
+      tg->id = g->entries[e].id;
+      g->entries[e].id = 0;
+    }
+  }
+}

@@ -45,4 +45,16 @@ double ct_reid_score (const ct_target *fresh, const float *model, ct_box box,
 int ct_gallery_match (const ct_gallery *g, const ct_target *fresh,
     double min_score, double *score);
 
+/* Where each active target of targets[0..n_slots) was last seen (its
+ * seen_box, seen_vx, seen_vy and unseen): called once a frame, after the
+ * steps. */
+void ct_remember_seen (ct_target *targets, int n_slots);
+
+/* Gives each target confirmed in this frame (reid_pending) the id of the
+ * lost track it fits best with a score of at least p->colour_hold, if any:
+ * an entry of g, or a listed target that the last detection frame missed,
+ * which is freed here as its id goes on. Nothing with reid_timeout 0. */
+void ct_reidentify (ct_target *targets, int n_slots, ct_gallery *g,
+    const ct_params *p);
+
 #endif

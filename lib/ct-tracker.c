@@ -293,74 +293,10 @@ suppress_duplicates (ct_tracker *t)
 static void
 drop (ct_tracker *t, ct_target *tg)
 {
-  if (t->p.reid_timeout > 0)
+  if (t->p.reid_timeout > 0 && !tg->tentative)
     ct_gallery_add (&t->gallery, tg);
   tg->phase = CT_TARGET_FREE;
   t->dropped[t->n_dropped++] = tg->id;
-}
-
-/* Where each target was last seen, for re-identification. */
-static void
-remember_seen (ct_tracker *t)
-{
-  for (int i = 0; i < t->p.max_targets; i++) {
-    ct_target *tg = &t->targets[i];
-    if (tg->phase != CT_TARGET_ACTIVE)
-      continue;
-    if (tg->state == CT_TRACK_TRACKING && tg->misses == 0) {
-      /* The published box's own motion, which a detection's correction
-       * moves too, halved each frame to damp the detector's noise. */
-      float k = 1.0f / (float) (tg->unseen + 1);
-      float dx = (tg->box.x + tg->box.w / 2)
-          - (tg->seen_box.x + tg->seen_box.w / 2);
-      float dy = (tg->box.y + tg->box.h / 2)
-          - (tg->seen_box.y + tg->seen_box.h / 2);
-      tg->seen_vx = 0.5f * tg->seen_vx + 0.5f * k * dx;
-      tg->seen_vy = 0.5f * tg->seen_vy + 0.5f * k * dy;
-      tg->seen_box = tg->box;
-      tg->unseen = 0;
-    } else {
-      tg->unseen++;
-    }
-  }
-}
-
-/* Gives each target confirmed in this frame the id of the lost track it
- * fits best (ct-reid.h), if any: a dropped one, or a listed one that the
- * last detection frame missed, which ends here as its id goes on. */
-static void
-reidentify (ct_tracker *t)
-{
-  for (int i = 0; i < t->p.max_targets; i++) {
-    ct_target *tg = &t->targets[i];
-    if (tg->phase != CT_TARGET_ACTIVE || !tg->reid_pending)
-      continue;
-    tg->reid_pending = false;
-    if (t->p.reid_timeout == 0)
-      continue;
-    double score;
-    int e = ct_gallery_match (&t->gallery, tg, t->p.colour_hold, &score);
-    ct_target *live = NULL;
-    for (int j = 0; j < t->p.max_targets; j++) {
-      ct_target *o = &t->targets[j];
-      if (o == tg || o->phase != CT_TARGET_ACTIVE || o->tentative
-          || o->reid_pending || o->misses == 0)
-        continue;
-      double s = ct_reid_score (tg, o->model, o->seen_box, o->seen_vx,
-          o->seen_vy, o->unseen);
-      if (s >= score) {
-        score = s;
-        live = o;
-      }
-    }
-    if (live != NULL) {
-      tg->id = live->id;
-      live->phase = CT_TARGET_FREE;
-    } else if (e >= 0) {
-      tg->id = t->gallery.entries[e].id;
-      t->gallery.entries[e].id = 0;
-    }
-  }
 }
 
 static bool
@@ -712,8 +648,8 @@ process_frame (ct_tracker *t, const ct_frame *colour,
         && tg->lost_streak > t->p.lost_timeout)
       drop (t, tg);
   }
-  remember_seen (t);
-  reidentify (t);
+  ct_remember_seen (t->targets, t->p.max_targets);
+  ct_reidentify (t->targets, t->p.max_targets, &t->gallery, &t->p);
   publish (t);
   t->timing.klt_ms = t1 - t0;
   t->timing.filter_ms = now_ms () - t1;
