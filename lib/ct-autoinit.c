@@ -24,7 +24,7 @@ struct ct_autoinit {
   int *moving;        /* indices of the features that moved */
   float *scratch;     /* ct_camera_refine's */
   ct_pt *lo, *hi;     /* per root: its features' bounds */
-  int capacity;       /* features the arrays hold */
+  int capacity;       /* features the arrays hold: all a frame reports */
 };
 
 ct_status
@@ -47,7 +47,8 @@ ct_autoinit_new (const ct_params *p, ct_autoinit **out, ct_error *err)
   a->tolerance = (float) (2.0 * p->klt.fb_threshold);
   a->ratio = (float) p->motion_ratio;
   a->max_boxes = p->max_targets;
-  int n = p->klt.max_features;
+  /* The live features and those lost in the frame, as the tracker's. */
+  int n = 2 * p->klt.max_features;
   a->capacity = n;
   a->boxes = calloc ((size_t) a->max_boxes, sizeof *a->boxes);
   a->parent = calloc ((size_t) n, sizeof *a->parent);
@@ -129,8 +130,6 @@ ct_autoinit_search (ct_autoinit *a, const ct_gray_view *gray,
     return st;
   int n_feats;
   const ct_klt_feature *f = ct_klt_features (a->klt, &n_feats);
-  if (n_feats > a->capacity)
-    n_feats = a->capacity;
   ct_pt coarse = { (float) cx, (float) cy };
   float level_px = (float) (1 << ct_klt_global_level (a->klt));
   ct_pt cam = ct_camera_refine (f, n_feats, coarse, level_px, a->scratch);

@@ -131,13 +131,13 @@ ct_match_detections (ct_target *targets, int n_slots, const ct_params *p,
    * parts of a track that stays. */
   int fresh = 0;
   for (int c = 0; c < n_dets; c++) {
-    bool part = s->taken[c];
-    for (int i = 0; i < n_slots && !part; i++) {
+    bool skip = s->taken[c];
+    for (int i = 0; i < n_slots && !skip; i++) {
       const ct_target *tg = &targets[i];
-      part = tg->phase != CT_TARGET_FREE && tg->misses <= p->lost_timeout
+      skip = tg->phase != CT_TARGET_FREE && tg->misses <= p->lost_timeout
           && ct_box_covered (dets[c], predicted (tg)) >= CT_PART_OF;
     }
-    if (!part)
+    if (!skip)
       s->match[fresh++] = c;
   }
   return fresh;

@@ -196,6 +196,39 @@ START_TEST (test_part_of_a_track_starts_nothing)
 }
 END_TEST
 
+START_TEST (test_group_blob_moves_no_track)
+{
+  /* Two walkers side by side, detected apart, then as one merged blob: the
+   * track the blob matches keeps its own box instead of taking the
+   * group's. */
+  scene *s = scene_new (352, 288, 5);
+  scene_object a = { 100, 140, 1.0f, 0.0f, 50, 60, 1.0f, 0.0f, 31 };
+  scene_object b = { 156, 140, 1.0f, 0.0f, 50, 60, 1.0f, 0.0f, 32 };
+  scene_add_object (s, &a);
+  scene_add_object (s, &b);
+  ct_tracker *t = tracker (1);
+  for (int f = 0; f < 12; f++) {
+    ct_box da = scene_truth (s, 0, f), db = scene_truth (s, 1, f);
+    ct_box both = { da.x, da.y, db.x + db.w - da.x, da.h };
+    ct_box apart[2] = { da, db };
+    step (t, s, f, f < 8 ? apart : &both, f < 8 ? 2 : 1);
+    if (f < 8)
+      continue;
+    int n;
+    const ct_track *tr = ct_tracker_get_tracks (t, &n);
+    ck_assert_int_eq (n, 2);
+    for (int i = 0; i < n; i++) {
+      float best = fmaxf (ct_box_iou (tr[i].box, da),
+          ct_box_iou (tr[i].box, db));
+      ck_assert_msg (best > 0.6f, "frame %d: track %u IoU %.2f", f,
+          tr[i].id, best);
+    }
+  }
+  ct_tracker_free (t);
+  scene_free (s);
+}
+END_TEST
+
 /* The id of the one listed track after frame f, 0 for none. */
 static uint32_t
 listed_id (ct_tracker *t, scene *s, int f, bool detected)
@@ -285,6 +318,7 @@ detections_suite (void)
   tcase_add_test (tc, test_tentative_until_probation);
   tcase_add_test (tc, test_unconfirmed_track_is_dropped);
   tcase_add_test (tc, test_part_of_a_track_starts_nothing);
+  tcase_add_test (tc, test_group_blob_moves_no_track);
   tcase_add_test (tc, test_reid_after_occlusion);
   tcase_add_test (tc, test_bad_detections);
   suite_add_tcase (s, tc);
