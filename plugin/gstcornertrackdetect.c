@@ -18,9 +18,10 @@
  * unchanged.
  *
  * The background is OpenCV's Gaussian mixture (MOG2, Zivkovic 2004) of the
- * frame's colour (of its luma for GRAY8): pixels it cannot explain are foreground, those it marks as
- * shadow are dropped, the mask is opened (speckle) and closed (the parts of
- * one walker), and its connected components are kept when their area lies
+ * frame's colour (of its luma for GRAY8), reduced by
+ * #GstCornerTrackDetect:downscale: pixels it cannot explain are foreground,
+ * those it marks as shadow are dropped, the mask is opened (speckle) and
+ * closed (the parts of one walker), and its connected components are kept when their area lies
  * between #GstCornerTrackDetect:min-area and #GstCornerTrackDetect:max-area
  * and they fill at least #GstCornerTrackDetect:min-fill of their box. The
  * model learns for about #GstCornerTrackDetect:history frames before an
@@ -70,6 +71,7 @@ enum
   PROP_MIN_AREA,
   PROP_MAX_AREA,
   PROP_MIN_FILL,
+  PROP_DOWNSCALE,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
 };
@@ -233,6 +235,9 @@ gst_corner_track_detect_set_property (GObject * object, guint prop_id,
     case PROP_MIN_FILL:
       p->min_fill = g_value_get_double (value);
       break;
+    case PROP_DOWNSCALE:
+      p->downscale = g_value_get_int (value);
+      break;
     case PROP_ROI_TYPE:
     {
       const gchar *type = g_value_get_string (value);
@@ -284,6 +289,9 @@ gst_corner_track_detect_get_property (GObject * object, guint prop_id,
       break;
     case PROP_MIN_FILL:
       g_value_set_double (value, p->min_fill);
+      break;
+    case PROP_DOWNSCALE:
+      g_value_set_int (value, p->downscale);
       break;
     case PROP_ROI_TYPE:
       g_value_set_string (value, g_quark_to_string (self->roi_type));
@@ -396,6 +404,19 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
       g_param_spec_double ("min-fill", "Minimum fill",
           "Share of its box an object must fill", 0.0, 1.0, def.min_fill,
           DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:downscale:
+   *
+   * The background model runs on the frame reduced this many times on each
+   * axis (an area average), for speed: 2 costs a quarter of 1, and on PETS
+   * 2009 the tracks it starts score 0.04 MOTA less (docs/evaluation.md).
+   * Areas and boxes stay in the frame's pixels. A change starts a new
+   * model.
+   */
+  g_object_class_install_property (gobject_class, PROP_DOWNSCALE,
+      g_param_spec_int ("downscale", "Downscale",
+          "Times the frame is reduced on each axis for the model", 1, 8,
+          def.downscale, DETECT_FLAGS));
   /**
    * GstCornerTrackDetect:roi-type:
    *

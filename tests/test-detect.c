@@ -24,13 +24,20 @@ render (int x, int y, int size)
 }
 
 static ct_detector *
-detector (void)
+detector_scaled (int downscale)
 {
   ct_detect_params p;
   ct_detect_params_init (&p);
+  p.downscale = downscale;
   ct_detector *d = NULL;
   ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
   return d;
+}
+
+static ct_detector *
+detector (void)
+{
+  return detector_scaled (1);
 }
 
 static int
@@ -49,8 +56,9 @@ START_TEST (test_moving_square_is_found)
 {
   /* Early in its life MOG2 learns at 1 / frames seen: a model of 200
    * frames takes 8 frames of a square in for 4% of its weight, too little
-   * to count as background. */
-  ct_detector *d = detector ();
+   * to count as background. At downscale 1, 2 and 3 the box and the area
+   * are in the frame's pixels. */
+  ct_detector *d = detector_scaled (_i);
   for (int f = 0; f < 200; f++) {
     render (0, 0, 0);
     process (d);
@@ -129,6 +137,11 @@ START_TEST (test_bad_params_and_input)
   bad = p;
   bad.min_fill = -0.1;
   ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad = p;
+  bad.downscale = 0;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad.downscale = 9;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
   ck_assert_ptr_null (d);
   ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
   ct_frame tiny = { CT_FORMAT_GRAY8, 4, 4, { img, NULL, NULL }, { 4, 0, 0 } };
@@ -158,7 +171,7 @@ detect_suite (void)
   Suite *s = suite_create ("detect");
   TCase *tc = tcase_create ("detect");
   tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_moving_square_is_found);
+  tcase_add_loop_test (tc, test_moving_square_is_found, 1, 4);
   tcase_add_test (tc, test_static_scene_has_no_objects);
   tcase_add_test (tc, test_small_and_thin_objects_are_dropped);
   tcase_add_test (tc, test_bad_params_and_input);

@@ -18,8 +18,9 @@
 struct ct_detector {
   ct_detect_params params;
   cv::Ptr<cv::BackgroundSubtractorMOG2> mog;
-  int width = 0, height = 0, channels = 0;
-  cv::Mat rgb, mask, labels, stats, centroids, open_kernel, close_kernel;
+  int width = 0, height = 0, channels = 0, scale = 0;
+  cv::Mat rgb, small, mask, labels, stats, centroids, open_kernel,
+      close_kernel;
   std::vector<ct_detection> objects;
 };
 
@@ -33,6 +34,7 @@ ct_detect_params_init (ct_detect_params *p)
   p->min_area = 100;
   p->max_area = 1 << 30;
   p->min_fill = 0.2;
+  p->downscale = 1;
 }
 
 extern "C" ct_status
@@ -62,14 +64,28 @@ ct_detect_params_validate (const ct_detect_params *p, ct_error *err)
   if (!(p->min_fill >= 0.0 && p->min_fill <= 1.0))
     return ct_error_set (err, CT_ERR_INVALID,
         "detect: min_fill %g not in [0, 1]", p->min_fill);
+  if (p->downscale < 1 || p->downscale > 8)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: downscale %d not in 1..8", p->downscale);
   return CT_OK;
 }
+
+/* The closing joins the parts of one walker that the background splits
+ * (legs, torso): 9 px of the frame, odd and 3 at least in the model's. */
+#define CLOSE_PX 9
 
 static void
 start_model (ct_detector *d)
 {
   d->mog = cv::createBackgroundSubtractorMOG2 (d->params.history,
       d->params.var_threshold, d->params.detect_shadows != 0);
+  int s = d->params.downscale;
+  if (s != d->scale) {
+    int k = (int) std::lround ((double) CLOSE_PX / s) | 1;
+    d->close_kernel = cv::getStructuringElement (cv::MORPH_ELLIPSE,
+        cv::Size (std::max (k, 3), std::max (k, 3)));
+    d->scale = s;
+  }
 }
 
 extern "C" ct_status
@@ -85,12 +101,9 @@ ct_detector_new (const ct_detect_params *p, ct_detector **out, ct_error *err)
     ct_detector *d = new ct_detector ();
     d->params = *p;
     start_model (d);
-    /* Opening removes speckle a pixel or two wide; closing joins the parts
-     * of one walker that the background splits (legs, torso). */
+    /* Opening removes speckle a pixel or two wide. */
     d->open_kernel = cv::getStructuringElement (cv::MORPH_ELLIPSE,
         cv::Size (3, 3));
-    d->close_kernel = cv::getStructuringElement (cv::MORPH_ELLIPSE,
-        cv::Size (9, 9));
     *out = d;
     return CT_OK;
   } catch (const std::bad_alloc &) {
@@ -121,7 +134,8 @@ ct_detector_set_params (ct_detector *d, const ct_detect_params *p,
     return st;
   bool restart = p->history != d->params.history
       || p->var_threshold != d->params.var_threshold
-      || p->detect_shadows != d->params.detect_shadows;
+      || p->detect_shadows != d->params.detect_shadows
+      || p->downscale != d->params.downscale;
   d->params = *p;
   if (restart)
     d->mog.release ();
@@ -150,19 +164,22 @@ collect (ct_detector *d)
   int n = cv::connectedComponentsWithStats (d->mask, d->labels, d->stats,
       d->centroids, 8, CV_32S);
   d->objects.clear ();
+  /* Back in the frame's pixels, clipped to it. */
+  float s = (float) d->scale, fw = (float) d->width, fh = (float) d->height;
   for (int i = 1; i < n; i++) {
-    int area = d->stats.at<int> (i, cv::CC_STAT_AREA);
+    int cells = d->stats.at<int> (i, cv::CC_STAT_AREA);
     int w = d->stats.at<int> (i, cv::CC_STAT_WIDTH);
     int h = d->stats.at<int> (i, cv::CC_STAT_HEIGHT);
+    double area = (double) cells * d->scale * d->scale;
     if (area < p.min_area || area > p.max_area
-        || area < p.min_fill * (double) w * h)
+        || cells < p.min_fill * (double) w * h)
       continue;
     ct_detection o;
-    o.box.x = (float) d->stats.at<int> (i, cv::CC_STAT_LEFT);
-    o.box.y = (float) d->stats.at<int> (i, cv::CC_STAT_TOP);
-    o.box.w = (float) w;
-    o.box.h = (float) h;
-    o.area = area;
+    o.box.x = s * (float) d->stats.at<int> (i, cv::CC_STAT_LEFT);
+    o.box.y = s * (float) d->stats.at<int> (i, cv::CC_STAT_TOP);
+    o.box.w = std::min (s * (float) w, fw - o.box.x);
+    o.box.h = std::min (s * (float) h, fh - o.box.y);
+    o.area = (int) std::min (area, (double) (1 << 30));
     d->objects.push_back (o);
   }
   std::stable_sort (d->objects.begin (), d->objects.end (),
@@ -201,6 +218,11 @@ ct_detector_process (ct_detector *d, const ct_frame *frame, ct_error *err)
       if (st != CT_OK)
         return st;
       img = d->rgb;
+    }
+    if (d->scale > 1) {
+      cv::resize (img, d->small, cv::Size (), 1.0 / d->scale,
+          1.0 / d->scale, cv::INTER_AREA);
+      img = d->small;
     }
     d->mog->apply (img, d->mask, d->params.learning_rate);
     /* MOG2 marks shadows 127 and foreground 255. */

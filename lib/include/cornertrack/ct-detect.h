@@ -32,6 +32,11 @@ typedef struct {
                           * 2^30 */
   double min_fill;       /* foreground share of the object's box, [0, 1];
                           * 0.2 drops thin diagonal streaks */
+  int downscale;         /* the model runs on the frame reduced this many
+                          * times on each axis (area average), 1..8; areas,
+                          * boxes and the closing's size stay in the
+                          * frame's pixels. 1; 2 costs a quarter and tracks
+                          * PETS a little worse (docs/evaluation.md) */
 } ct_detect_params;
 
 /* One detected object: its box and its foreground area, px. */
@@ -55,8 +60,8 @@ ct_status ct_detector_new (const ct_detect_params *p, ct_detector **out,
 void ct_detector_free (ct_detector *d);
 
 /* Takes new params (checked first; on failure d keeps its own). A change
- * of history, var_threshold or detect_shadows starts a new model; the
- * other fields apply from the next frame. */
+ * of history, var_threshold, detect_shadows or downscale starts a new
+ * model; the other fields apply from the next frame. */
 ct_status ct_detector_set_params (ct_detector *d, const ct_detect_params *p,
     ct_error *err);
 
