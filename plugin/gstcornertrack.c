@@ -1131,10 +1131,14 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * #GstCornerTrack:detection-gain of the way to its detection (its
    * corners are drawn again inside it when their IoU is under 0.5); a
    * detection that matches no track starts one, published once
-   * #GstCornerTrack:probation detections have matched it; a track that
-   * more than #GstCornerTrack:lost-timeout buffers with detections miss is
-   * dropped. A buffer without such meta is tracked only, so the detector
-   * may run on every k-th frame. Empty or NULL: off.
+   * #GstCornerTrack:probation detections have matched it, unless half of
+   * it lies inside a track's box; a published track that a buffer with
+   * detections misses is `lost` until one matches it again, and dropped
+   * after more than #GstCornerTrack:lost-timeout such buffers (see
+   * #GstCornerTrack:reid-timeout for its id). A buffer without such meta,
+   * and without the mark cornertrackdetect leaves on every buffer it ran
+   * on, is tracked only, so the detector may run on every k-th frame.
+   * Empty or NULL: off.
    */
   g_object_class_install_property (gobject_class, PROP_DETECTIONS,
       g_param_spec_string ("detections", "Detections",
