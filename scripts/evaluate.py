@@ -152,7 +152,8 @@ NAMES = {
 
 def automatic(name, out_dir):
     """The protocol "no initial boxes" on one multi-target sequence: every
-    frame from the first, nothing given; fps of detection and tracking."""
+    frame from the first, nothing given; fps of detection and tracking
+    (cornertrack's: its whole pipeline, decoding included)."""
     folder, video, last = ctscore.MULTI[name]
     base = os.path.join(ctscore.DATA, folder)
     gt, inp = os.path.join(base, "gt.txt"), os.path.join(base, video)
