@@ -1,7 +1,7 @@
 /* The detector-free start the paper suggests (sec. 4.3): the features of
  * the whole frame, followed by a KLT context of their own every few frames,
  * are grouped where they move together and unlike the camera. The camera's
- * motion is the image's dominant one (ct_camera_refine); two moving
+ * motion is the image's dominant one (ct_camera_motion); two moving
  * features belong together when their LK windows overlap and their motions
  * agree, and the groups are the connected components of that relation. */
 #include "ct-autoinit.h"
@@ -22,7 +22,7 @@ struct ct_autoinit {
   ct_box *boxes;
   int *parent, *size; /* union-find over the features */
   int *moving;        /* indices of the features that moved */
-  float *scratch;     /* ct_camera_refine's */
+  float *scratch;     /* ct_camera_motion's */
   ct_pt *lo, *hi;     /* per root: its features' bounds */
   int capacity;       /* features the arrays hold: all a frame reports */
 };
@@ -117,22 +117,19 @@ ct_status
 ct_autoinit_search (ct_autoinit *a, const ct_gray_view *gray,
     const ct_box **boxes, int *n_boxes, ct_error *err)
 {
-  double cx, cy;
   *boxes = a->boxes;
   *n_boxes = -1;
   if (a->countdown-- > 0)
     return CT_OK;
   a->countdown = CT_AUTOINIT_EVERY - 1;
+  ct_pt cam;
   ct_status st = ct_klt_process (a->klt, gray, NULL, 0, err);
   if (st == CT_OK)
-    st = ct_klt_global_motion (a->klt, &cx, &cy, NULL, err);
+    st = ct_camera_motion (a->klt, a->scratch, &cam, err);
   if (st != CT_OK)
     return st;
   int n_feats;
   const ct_klt_feature *f = ct_klt_features (a->klt, &n_feats);
-  ct_pt coarse = { (float) cx, (float) cy };
-  float level_px = (float) (1 << ct_klt_global_level (a->klt));
-  ct_pt cam = ct_camera_refine (f, n_feats, coarse, level_px, a->scratch);
 
   int n = 0;
   for (int i = 0; i < n_feats; i++)

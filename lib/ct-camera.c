@@ -24,3 +24,18 @@ ct_camera_refine (const ct_klt_feature *feats, int n_feats, ct_pt coarse,
   ct_pt m = { ct_median (dx, n), ct_median (dy, n) };
   return m;
 }
+
+ct_status
+ct_camera_motion (ct_klt *klt, float *scratch, ct_pt *out, ct_error *err)
+{
+  double cx, cy;
+  ct_status st = ct_klt_global_motion (klt, &cx, &cy, NULL, err);
+  if (st != CT_OK)
+    return st;
+  int n;
+  const ct_klt_feature *feats = ct_klt_features (klt, &n);
+  ct_pt coarse = { (float) cx, (float) cy };
+  float tolerance = (float) (1 << ct_klt_global_level (klt));
+  *out = ct_camera_refine (feats, n, coarse, tolerance, scratch);
+  return CT_OK;
+}

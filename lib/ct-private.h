@@ -328,6 +328,12 @@ typedef struct {
 ct_pt ct_camera_refine (const ct_klt_feature *feats, int n_feats,
     ct_pt coarse, float tolerance, float *scratch);
 
+/* The camera's motion between klt's last two frames into *out: its phase
+ * correlation refined on its features (ct_klt_features), within one pixel
+ * of the level the correlation ran on. scratch as ct_camera_refine's. */
+ct_status ct_camera_motion (ct_klt *klt, float *scratch, ct_pt *out,
+    ct_error *err);
+
 /* Everything a target step needs besides itself; scratch is the thread's. */
 typedef struct {
   const ct_params *p;

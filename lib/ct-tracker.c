@@ -54,7 +54,7 @@ struct ct_tracker {
   ct_box *regions;
   ct_box *boxes;        /* every slot's box before this frame's step */
   int *stepped;         /* the slots stepped in parallel this frame */
-  float *motion_scratch; /* 4 * max_features: ct_camera_refine's */
+  float *motion_scratch; /* 4 * max_features: ct_camera_motion's */
   ct_match_scratch match;
   int *lapsed;          /* slots the detections drop this frame */
   int n_ignored, first_ignored; /* the last frame's detections not taken */
@@ -525,7 +525,8 @@ ct_tracker_process (ct_tracker *t, const ct_frame *colour,
 }
 
 /* Matches dets to the targets (ct_match_detections) and starts a tentative
- * target from each that starts one. */
+ * target from each that starts one. The caller's detections (not
+ * start_only) that find no room are counted for it to report. */
 static void
 apply_detections (ct_tracker *t, const ct_box *dets, int n_dets,
     bool start_only)
@@ -546,8 +547,10 @@ apply_detections (ct_tracker *t, const ct_box *dets, int n_dets,
     tg->reid_pending = !tg->tentative;
     tg->hits = 1;
   }
+  if (start_only)
+    return;
   /* A full tracker starts no more, and reads max_targets detections at
-   * most: the rest are counted for the caller to report. */
+   * most. */
   int read = n_dets < t->p.max_targets ? n_dets : t->p.max_targets;
   t->n_ignored = (fresh - k) + (n_dets - read);
   t->first_ignored = k < fresh ? t->match.match[k] : read;
@@ -583,9 +586,6 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
       return st;
     if (n_found >= 0)
       apply_detections (t, found, n_found, true);
-    /* The caller gave no detection: none of these is the caller's to
-     * report. */
-    t->n_ignored = 0;
   }
   return process_frame (t, colour, gray, err);
 }
@@ -628,15 +628,9 @@ process_frame (ct_tracker *t, const ct_frame *colour,
     colour->height, { 0.0f, 0.0f } };
   obs.feats = ct_klt_features (t->klt, &obs.n_feats);
   if (t->p.camera_motion) {
-    double cx, cy;
-    st = ct_klt_global_motion (t->klt, &cx, &cy, NULL, err);
+    st = ct_camera_motion (t->klt, t->motion_scratch, &obs.camera, err);
     if (st != CT_OK)
       return st;
-    ct_pt coarse = { (float) cx, (float) cy };
-    /* One pixel of the level the correlation ran on. */
-    float tolerance = (float) (1 << ct_klt_global_level (t->klt));
-    obs.camera = ct_camera_refine (obs.feats, obs.n_feats, coarse,
-        tolerance, t->motion_scratch);
   }
   int n_stepped = start_and_choose (t, &obs);
   frame_job job = { t, &obs };

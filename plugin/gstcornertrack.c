@@ -171,7 +171,7 @@ struct _GstCornerTrack
   gchar *targets;
   gchar *roi_type;
   gboolean post_messages;
-  gchar *detection_type;   /* the detections property: a roi_type */
+  GQuark detection_type;   /* the detections property, interned; 0: off */
 
   /* Stream state, under lock: the tracker runs in the streaming thread and
    * the action signals come from any thread. */
@@ -493,8 +493,7 @@ snapshot_settings (GstCornerTrack * self)
   GST_OBJECT_LOCK (self);
   fs.roi_type = g_strdup (self->roi_type);
   fs.post_messages = self->post_messages;
-  fs.detection_type = self->detection_type && self->detection_type[0]
-      ? g_quark_from_string (self->detection_type) : 0;
+  fs.detection_type = self->detection_type;
   GST_OBJECT_UNLOCK (self);
   return fs;
 }
@@ -759,8 +758,10 @@ gst_corner_track_set_property (GObject * object, guint prop_id,
       break;
     case PROP_INIT_FROM_META:
     case PROP_DETECTIONS:
-      g_free (self->detection_type);
-      self->detection_type = g_value_dup_string (value);
+    {
+      const gchar *type = g_value_get_string (value);
+      self->detection_type = type && type[0] ? g_quark_from_string (type) : 0;
+    }
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -802,7 +803,7 @@ gst_corner_track_get_property (GObject * object, guint prop_id,
       break;
     case PROP_INIT_FROM_META:
     case PROP_DETECTIONS:
-      g_value_set_string (value, self->detection_type);
+      g_value_set_string (value, g_quark_to_string (self->detection_type));
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -821,7 +822,6 @@ gst_corner_track_finalize (GObject * object)
   g_free (self->gray);
   g_free (self->targets);
   g_free (self->roi_type);
-  g_free (self->detection_type);
   g_free (self->first_refusal);
   g_array_free (self->pending, TRUE);
   g_array_free (self->detections, TRUE);
