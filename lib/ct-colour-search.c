@@ -25,20 +25,25 @@ shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
   }
 }
 
+/* Mean shift cannot see the part of a box outside the image and pulls it
+ * back in: a target leaving the frame would stay at its edge. */
+static bool
+inside_image (ct_box b, const ct_observation *obs)
+{
+  return b.x >= 0 && b.y >= 0 && b.x + b.w <= obs->width
+      && b.y + b.h <= obs->height;
+}
+
 void
 ct_target_search_box (ct_target *tg, const ct_observation *obs,
-    ct_step_ctx *ctx, int followed)
+    ct_step_ctx *ctx, ct_box last, int followed)
 {
   const ct_params *p = ctx->p;
   ct_box b = tg->box;
   tg->box_rho = -1.0;
   if (p->colour_search == CT_COLOUR_SEARCH_OFF
-      || (p->colour_search == CT_COLOUR_SEARCH_LOST && followed >= 2))
-    return;
-  /* Mean shift cannot see the part of a box outside the image and pulls it
-   * back in: a target leaving the frame would stay at its edge. */
-  if (b.x < 0 || b.y < 0 || b.x + b.w > obs->width
-      || b.y + b.h > obs->height)
+      || (p->colour_search == CT_COLOUR_SEARCH_LOST && followed >= 2)
+      || !inside_image (b, obs))
     return;
   float reach = fmaxf (b.w, b.h);
   ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (b, reach));
@@ -46,6 +51,21 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   ct_box s = ct_mean_shift (obs->map, b, tg->model, CT_MEAN_SHIFT_STEPS,
       reach, ctx->box_scratch, &rho0, &rho);
   tg->box_rho = rho0;
+  /* A poor match where the box coasted, on a velocity its target may no
+   * longer have (a bounce, a turn): mean shift's basin is about the box's
+   * size, so the search also starts from where the target was, the
+   * zero-motion hypothesis, and keeps the better match. */
+  if (rho < p->colour_hold && inside_image (last, obs)
+      && (last.x != b.x || last.y != b.y)) {
+    ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (last, reach));
+    double rho_last0, rho_last;
+    ct_box t = ct_mean_shift (obs->map, last, tg->model, CT_MEAN_SHIFT_STEPS,
+        reach, ctx->box_scratch, &rho_last0, &rho_last);
+    if (rho_last > rho) {
+      s = t;
+      rho = rho_last;
+    }
+  }
   if (!(rho > rho0 + GAIN_MARGIN))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'

@@ -425,9 +425,10 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
 /* ---- the box's colour search (ct-colour-search.c) ---- */
 
 /* Mean shift of tg's box towards tg->model, when ct_params.colour_search
- * asks for it given followed corners; on a better match the box, the
- * corners and their particles move together. Sets tg->box_rho. */
+ * asks for it given followed corners, from the box and, on a poor match,
+ * also from last (the box of the frame before); on a better match the box,
+ * the corners and their particles move together. Sets tg->box_rho. */
 void ct_target_search_box (ct_target *tg, const ct_observation *obs,
-    ct_step_ctx *ctx, int followed);
+    ct_step_ctx *ctx, ct_box last, int followed);
 
 #endif

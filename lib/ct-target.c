@@ -212,7 +212,8 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
       tg->ref, ctx->hist, NULL);
   update_reference (tg, obs, n, h);
 
+  ct_box last = tg->box;
   int followed = ct_target_follow_box (tg, p, obs->camera);
-  ct_target_search_box (tg, obs, ctx, followed);
+  ct_target_search_box (tg, obs, ctx, last, followed);
   update_state (tg, obs, ctx, colour);
 }

@@ -219,6 +219,42 @@ START_TEST (test_mean_shift_converges)
 }
 END_TEST
 
+START_TEST (test_search_from_last_box)
+{
+  /* The box coasted 20 px past the square, out of mean shift's reach from
+   * there: the search from the box of the frame before finds it, and moves
+   * the corners and particles with the box. */
+  static uint16_t bins[60 * 60];
+  ct_binmap m = square_map (bins);
+  static float model[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  ct_box truth = { 21.5f, 21.5f, 16, 16 };
+  ct_box_model (&m, truth, 8.0f, model, scratch);
+  ct_params p;
+  ct_params_init (&p);
+  p.n_corners = 1;
+  p.n_particles = 2;
+  ct_step_ctx ctx = { .p = &p, .box_scratch = scratch };
+  ct_observation obs = { .map = &m, .width = 60, .height = 60 };
+  ct_box last = { 23, 20, 16, 16 }, coasted = { 23, 40, 16, 16 };
+  for (int from_last = 0; from_last < 2; from_last++) {
+    ct_pt est = { 30, 48 }, particles[2] = { { 30, 48 }, { 31, 47 } };
+    ct_target tg = { .box = coasted, .model = model, .est = &est,
+      .particles = particles };
+    ct_target_search_box (&tg, &obs, &ctx, from_last ? last : coasted, 0);
+    if (!from_last) {
+      ck_assert_float_gt (tg.box.y, 30.0f);
+      continue;
+    }
+    ck_assert_float_eq_tol (tg.box.x, truth.x, 1.0f);
+    ck_assert_float_eq_tol (tg.box.y, truth.y, 1.0f);
+    ck_assert_double_ge (tg.box_rho, 0.95);
+    float dy = tg.box.y - coasted.y;
+    ck_assert_float_eq_tol (est.y, 48 + dy, 1e-4f);
+    ck_assert_float_eq_tol (particles[1].y, 47 + dy, 1e-4f);
+  }
+}
+END_TEST
+
 /* ---- shape, eq. 6-8, and eq. 10 ---- */
 
 START_TEST (test_shape_by_hand)
@@ -520,6 +556,7 @@ math_suite (void)
   TCase *ms = tcase_create ("meanshift");
   tcase_add_test (ms, test_box_model_background_weighted);
   tcase_add_test (ms, test_mean_shift_converges);
+  tcase_add_test (ms, test_search_from_last_box);
   suite_add_tcase (s, ms);
   TCase *init = tcase_create ("init");
   tcase_add_test (init, test_zones_quadrants);

@@ -175,10 +175,14 @@ track (ct_klt *klt)
   cv::calcOpticalFlowPyrLK (klt->pyr_prev, klt->pyr_cur, klt->prev_pts,
       klt->next_pts, klt->status, klt->residual, klt->win, p.pyramid_levels,
       crit, 0, p.min_eigen);
+  /* The backward pass starts at the point it must return to, so it needs
+   * no pyramid: the coarse levels are there to catch a large motion, and
+   * here they only let a right track on a blurred frame wander off and be
+   * rejected. The KLT pass also costs about a quarter less. */
   klt->back_pts = klt->prev_pts;
   cv::calcOpticalFlowPyrLK (klt->pyr_cur, klt->pyr_prev, klt->next_pts,
-      klt->back_pts, klt->back_status, klt->back_residual, klt->win,
-      p.pyramid_levels, crit, cv::OPTFLOW_USE_INITIAL_FLOW, p.min_eigen);
+      klt->back_pts, klt->back_status, klt->back_residual, klt->win, 0, crit,
+      cv::OPTFLOW_USE_INITIAL_FLOW, p.min_eigen);
 
   size_t k = 0;
   for (const ct_klt_feature &f : klt->feats) {
