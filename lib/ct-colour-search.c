@@ -75,3 +75,22 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   tg->box = s;
   shift_target (tg, p, s.x - b.x, s.y - b.y);
 }
+
+void
+ct_target_update_model (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx)
+{
+  const ct_params *p = ctx->p;
+  float a = (float) p->model_update, m = (float) p->region_margin;
+  ct_box ring = ct_box_grow (tg->box, m);
+  /* Only a box that holds its target teaches the model: a lost one, or a
+   * match under colour_hold, would teach it the background. */
+  if (a <= 0.0f || tg->state != CT_TRACK_TRACKING
+      || !(tg->box_rho >= p->colour_hold) || !inside_image (ring, obs))
+    return;
+  float *cur = ctx->box_scratch + CT_HIST_BINS;
+  ct_binmap_fill_box (obs->map, obs->frame, ring);
+  ct_box_model (obs->map, tg->box, m, cur, ctx->box_scratch);
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    tg->model[u] = (1.0f - a) * tg->model[u] + a * cur[u];
+}

@@ -30,6 +30,7 @@ ct_params_init (ct_params *p)
   p->estimate = CT_ESTIMATE_MMSE;
   p->colour_search = CT_COLOUR_SEARCH_ALWAYS;
   p->colour_hold = 0.6;
+  p->model_update = 0.01;
   p->scale_gain = 0.25;
   p->duplicate_iou = 0.4;
   p->max_targets = 64;
@@ -75,6 +76,7 @@ static const ct_param_range ranges[] = {
   INT_FIELD (estimate, CT_ESTIMATE_MMSE, CT_ESTIMATE_MAP),
   INT_FIELD (colour_search, CT_COLOUR_SEARCH_OFF, CT_COLOUR_SEARCH_ALWAYS),
   DOUBLE_FIELD (colour_hold, 0.0, 1.0),
+  DOUBLE_FIELD (model_update, 0.0, 1.0),
   DOUBLE_FIELD (scale_gain, 0.0, 1.0),
   DOUBLE_FIELD (duplicate_iou, 1e-6, 1.0),
   INT_FIELD (max_targets, 1, 1024),

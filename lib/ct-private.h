@@ -346,7 +346,7 @@ typedef struct {
   int *near_index;
   int *zone_index;
   ct_hist_scratch *hist;
-  float *box_scratch;      /* CT_HIST_BINS floats */
+  float *box_scratch;      /* 2 * CT_HIST_BINS floats */
 } ct_step_ctx;
 
 /* Allocates a target slot's arrays for p; false on allocation failure. */
@@ -430,5 +430,11 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
  * the corners and their particles move together. Sets tg->box_rho. */
 void ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed);
+
+/* Blends the box's current colour into tg->model by
+ * ct_params.model_update, after the step has set tg->state and
+ * tg->box_rho. */
+void ct_target_update_model (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx);
 
 #endif

@@ -216,4 +216,5 @@ ct_target_step (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   int followed = ct_target_follow_box (tg, p, obs->camera);
   ct_target_search_box (tg, obs, ctx, last, followed);
   update_state (tg, obs, ctx, colour);
+  ct_target_update_model (tg, obs, ctx);
 }

@@ -29,7 +29,7 @@ typedef struct {
   ct_pt *near;
   int *near_index, *zone_index;
   ct_hist_scratch hist;
-  float box_scratch[CT_HIST_BINS];
+  float box_scratch[2 * CT_HIST_BINS];
 } ct_worker;
 
 struct ct_tracker {

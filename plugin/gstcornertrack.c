@@ -133,6 +133,7 @@ enum
   PROP_MAX_FEATURES,
   PROP_COLOUR_SEARCH,
   PROP_COLOUR_HOLD,
+  PROP_MODEL_UPDATE,
   PROP_SCALE_GAIN,
   PROP_DUPLICATE_IOU,
   PROP_N_THREADS,
@@ -652,6 +653,7 @@ static const struct
   {PROP_MAX_FEATURES, "klt.max_features"},
   {PROP_COLOUR_SEARCH, "colour_search"},
   {PROP_COLOUR_HOLD, "colour_hold"},
+  {PROP_MODEL_UPDATE, "model_update"},
   {PROP_SCALE_GAIN, "scale_gain"},
   {PROP_DUPLICATE_IOU, "duplicate_iou"},
   {PROP_N_THREADS, "n_threads"},
@@ -997,6 +999,18 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
       tracker_pspec (PROP_COLOUR_HOLD, "colour-hold", "Colour hold",
           "Colour match of the box that keeps a target without corners "
           "tracking (applies at start)"));
+  /**
+   * GstCornerTrack:model-update:
+   *
+   * Share of each frame's box colour that a track's colour model takes
+   * while the track holds (tracking, and matching at least
+   * #GstCornerTrack:colour-hold), so that the model follows a slowly
+   * changing look; 0 keeps the first box's colours.
+   */
+  g_object_class_install_property (gobject_class, PROP_MODEL_UPDATE,
+      tracker_pspec (PROP_MODEL_UPDATE, "model-update", "Model update",
+          "Share of each frame's box colour the colour model takes while the "
+          "track holds; 0: the first box's for ever (applies at start)"));
   /**
    * GstCornerTrack:scale-gain:
    *

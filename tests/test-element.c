@@ -744,7 +744,7 @@ GST_START_TEST (test_property_ranges)
   GstElement *e = gst_element_factory_make ("cornertrack", NULL);
   GObjectClass *k = G_OBJECT_GET_CLASS (e);
   static const gchar *required[] = { "probation", "detection-iou",
-    "detection-gain", "reid-timeout", "auto-init"
+    "detection-gain", "reid-timeout", "auto-init", "model-update"
   };
   for (guint i = 0; i < G_N_ELEMENTS (required); i++)
     fail_unless (g_object_class_find_property (k, required[i]) != NULL,

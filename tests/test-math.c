@@ -255,6 +255,47 @@ START_TEST (test_search_from_last_box)
 }
 END_TEST
 
+START_TEST (test_model_update)
+{
+  /* The square turns from bin 7 to bin 8: a track that holds takes 1% of
+   * the new look a frame; one that is lost, matches under colour_hold, or
+   * whose ring leaves the image, takes nothing. */
+  static uint16_t bins[60 * 60];
+  ct_binmap m = square_map (bins);
+  static float model[CT_HIST_BINS], first[CT_HIST_BINS],
+      scratch[2 * CT_HIST_BINS];
+  ct_box box = { 21.5f, 21.5f, 16, 16 };
+  ct_box_model (&m, box, 16.0f, first, scratch);
+  for (int i = 0; i < 60 * 60; i++)
+    bins[i] = bins[i] == 7 ? 8 : bins[i];
+  ct_params p;
+  ct_params_init (&p);
+  ck_assert_double_eq_tol (p.model_update, 0.01, 1e-12);
+  ct_step_ctx ctx = { .p = &p, .box_scratch = scratch };
+  ct_observation obs = { .map = &m, .width = 60, .height = 60 };
+  for (int c = 0; c < 5; c++) {
+    memcpy (model, first, sizeof model);
+    ct_target tg = { .box = box, .model = model, .box_rho = 0.9,
+      .state = CT_TRACK_TRACKING };
+    p.model_update = c == 1 ? 0.0 : 0.01;
+    if (c == 2)
+      tg.state = CT_TRACK_LOST;
+    if (c == 3)
+      tg.box_rho = p.colour_hold - 0.01;
+    if (c == 4)
+      tg.box.x = 4.0f;
+    ct_target_update_model (&tg, &obs, &ctx);
+    if (c > 0) {
+      ck_assert_mem_eq (model, first, sizeof model);
+      continue;
+    }
+    ck_assert_float_eq_tol (model[7], 0.99f * first[7], 1e-6f);
+    ck_assert_float_gt (model[8], 0.005f);
+    ck_assert_float_le (model[8], 0.01f);
+  }
+}
+END_TEST
+
 /* ---- shape, eq. 6-8, and eq. 10 ---- */
 
 START_TEST (test_shape_by_hand)
@@ -557,6 +598,7 @@ math_suite (void)
   tcase_add_test (ms, test_box_model_background_weighted);
   tcase_add_test (ms, test_mean_shift_converges);
   tcase_add_test (ms, test_search_from_last_box);
+  tcase_add_test (ms, test_model_update);
   suite_add_tcase (s, ms);
   TCase *init = tcase_create ("init");
   tcase_add_test (init, test_zones_quadrants);

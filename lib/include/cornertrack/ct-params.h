@@ -124,6 +124,14 @@ typedef struct {
    * coefficient). [0, 1]; 0.6, inside the range where the real sequences
    * do not depend on it (docs/evaluation.md). */
   double colour_hold;
+  /* Share of each frame's box colour that the box's model takes while the
+   * track holds (tracking, and its box matching the model at least
+   * colour_hold, whole inside the image with its ring): the model update of
+   * Nummiaro, Koller-Meier and Van Gool (2003), so that the model follows a
+   * target whose look changes slowly. 0 keeps the first box's model for
+   * ever. [0, 1]; 0.01, chosen leaving one sequence out
+   * (docs/parameters.md). */
+  double model_update;
   /* Fraction of the scale change measured on the corners (the median ratio
    * of pairwise distances, six pairs at least) applied to the box each
    * frame. 1 is the rectangle following its corners; on real video the
