@@ -13,17 +13,19 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 
 # Measured 2026-12-14 with scripts/score_seeds.py (seeds 1-3, defaults),
-# the figures of docs/evaluation.md. Each guard is the three seeds' mean less
-# 0.05 (MOTA: 0.1) or less twice its standard error, whichever is more: deer
-# swings between 0.2 and 0.57 with the seed alone.
+# the figures of docs/evaluation.md, and raised on 2026-12-15 where the
+# defaults of that day (model_update, the box search's second start) did
+# better; none was lowered. Each guard is the three seeds' mean less 0.05
+# (MOTA: 0.1) or less twice its standard error, whichever is more: deer
+# swings between 0.18 and 0.6 with the seed alone.
 MIN_SUCCESS_AUC = {
-    "dtb70_surfing06": 0.439, "otb_coke": 0.393, "otb_crossing": 0.594,
-    "otb_deer": 0.075, "otb_freeman1": 0.156, "otb_motorrolling": 0.094,
+    "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
+    "otb_deer": 0.183, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
     "otb_subway": 0.170, "otb_suv": 0.260, "vot2015_ball1": 0.733,
-    "vot_bag": 0.402,
+    "vot_bag": 0.448,
 }
 MIN_MOT = {
-    "pets09_s2l1": {"mota": 0.104, "idf1": 0.408},
+    "pets09_s2l1": {"mota": 0.130, "idf1": 0.441},
     "mot15_adl_rundle6_part": {"mota": -0.367, "idf1": 0.299},
 }
 SEEDS = (1, 2, 3)
