@@ -226,7 +226,7 @@ START_TEST (test_search_from_last_box)
    * the corners and particles with the box. */
   static uint16_t bins[60 * 60];
   ct_binmap m = square_map (bins);
-  static float model[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  static float model[CT_HIST_BINS], scratch[2 * CT_HIST_BINS];
   ct_box truth = { 21.5f, 21.5f, 16, 16 };
   ct_box_model (&m, truth, 8.0f, model, scratch);
   ct_params p;
