@@ -131,3 +131,9 @@ ct_median (float *v, int n)
   ct_sort (v, (size_t) n, sizeof *v, float_less);
   return n % 2 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
 }
+
+bool
+ct_box_inside (ct_box b, int width, int height)
+{
+  return b.x >= 0 && b.y >= 0 && b.x + b.w <= width && b.y + b.h <= height;
+}

@@ -25,15 +25,6 @@ shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
   }
 }
 
-/* Mean shift cannot see the part of a box outside the image and pulls it
- * back in: a target leaving the frame would stay at its edge. */
-static bool
-inside_image (ct_box b, const ct_observation *obs)
-{
-  return b.x >= 0 && b.y >= 0 && b.x + b.w <= obs->width
-      && b.y + b.h <= obs->height;
-}
-
 void
 ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed)
@@ -41,9 +32,11 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   const ct_params *p = ctx->p;
   ct_box b = tg->box;
   tg->box_rho = -1.0;
+  /* Mean shift cannot see the part of a box outside the image and pulls it
+   * back in: a target leaving the frame would stay at its edge. */
   if (p->colour_search == CT_COLOUR_SEARCH_OFF
       || (p->colour_search == CT_COLOUR_SEARCH_LOST && followed >= 2)
-      || !inside_image (b, obs))
+      || !ct_box_inside (b, obs->width, obs->height))
     return;
   float reach = fmaxf (b.w, b.h);
   ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (b, reach));
@@ -55,7 +48,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * longer have (a bounce, a turn): mean shift's basin is about the box's
    * size, so the search also starts from where the target was, the
    * zero-motion hypothesis, and keeps the better match. */
-  if (rho < p->colour_hold && inside_image (last, obs)
+  if (rho < p->colour_hold && ct_box_inside (last, obs->width, obs->height)
       && (last.x != b.x || last.y != b.y)) {
     ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (last, reach));
     double rho_last0, rho_last;
@@ -86,7 +79,8 @@ ct_target_update_model (ct_target *tg, const ct_observation *obs,
   /* Only a box that holds its target teaches the model: a lost one, or a
    * match under colour_hold, would teach it the background. */
   if (a <= 0.0f || tg->state != CT_TRACK_TRACKING
-      || !(tg->box_rho >= p->colour_hold) || !inside_image (ring, obs))
+      || !(tg->box_rho >= p->colour_hold)
+      || !ct_box_inside (ring, obs->width, obs->height))
     return;
   float *cur = ctx->box_scratch + CT_HIST_BINS;
   ct_binmap_fill_box (obs->map, obs->frame, ring);

@@ -36,6 +36,9 @@ float ct_box_visible_fraction (ct_box b, int width, int height);
 /* True when b's centre lies inside the frame. */
 bool ct_box_centre_inside (ct_box b, int width, int height);
 
+/* True when the whole of b lies inside the frame. */
+bool ct_box_inside (ct_box b, int width, int height);
+
 /* Median of v[0..n), reordering v. */
 float ct_median (float *v, int n);
 

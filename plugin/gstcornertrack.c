@@ -170,7 +170,7 @@ struct _GstCornerTrack
   ct_params params;
   guint64 seed;
   gchar *targets;
-  gchar *roi_type;
+  GQuark roi_type;         /* the roi-type property, interned */
   gboolean post_messages;
   GQuark detection_type;   /* the detections property, interned; 0: off */
 
@@ -482,7 +482,7 @@ collect_detections_locked (GstCornerTrack * self, GstBuffer * buf,
  * the object lock. */
 typedef struct
 {
-  gchar *roi_type;
+  GQuark roi_type;
   gboolean post_messages;
   GQuark detection_type;
 } frame_settings;
@@ -492,7 +492,7 @@ snapshot_settings (GstCornerTrack * self)
 {
   frame_settings fs;
   GST_OBJECT_LOCK (self);
-  fs.roi_type = g_strdup (self->roi_type);
+  fs.roi_type = self->roi_type;
   fs.post_messages = self->post_messages;
   fs.detection_type = self->detection_type;
   GST_OBJECT_UNLOCK (self);
@@ -608,7 +608,6 @@ gst_corner_track_transform_ip (GstBaseTransform * trans, GstBuffer * buf)
     self->busy_ns += (guint64) (g_get_monotonic_time () - t0) * 1000;
   g_mutex_unlock (&self->lock);
   gst_video_frame_unmap (&vf);
-  g_free (fs.roi_type);
 
   report_refusals (self);
   if (st != CT_OK) {
@@ -748,12 +747,11 @@ gst_corner_track_set_property (GObject * object, guint prop_id,
       self->targets = g_value_dup_string (value);
       break;
     case PROP_ROI_TYPE:
-      g_free (self->roi_type);
-      self->roi_type = g_value_dup_string (value);
-      if (self->roi_type == NULL || self->roi_type[0] == '\0') {
-        g_free (self->roi_type);
-        self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
-      }
+    {
+      const gchar *type = g_value_get_string (value);
+      self->roi_type = g_quark_from_string (type && type[0] ? type
+          : DEFAULT_ROI_TYPE);
+    }
       break;
     case PROP_POST_MESSAGES:
       self->post_messages = g_value_get_boolean (value);
@@ -798,7 +796,7 @@ gst_corner_track_get_property (GObject * object, guint prop_id,
       g_value_set_string (value, self->targets);
       break;
     case PROP_ROI_TYPE:
-      g_value_set_string (value, self->roi_type);
+      g_value_set_string (value, g_quark_to_string (self->roi_type));
       break;
     case PROP_POST_MESSAGES:
       g_value_set_boolean (value, self->post_messages);
@@ -823,7 +821,6 @@ gst_corner_track_finalize (GObject * object)
     g_array_free (self->initial, TRUE);
   g_free (self->gray);
   g_free (self->targets);
-  g_free (self->roi_type);
   g_free (self->first_refusal);
   g_array_free (self->pending, TRUE);
   g_array_free (self->detections, TRUE);
@@ -1322,7 +1319,7 @@ gst_corner_track_init (GstCornerTrack * self)
 {
   ct_params_init (&self->params);
   self->seed = DEFAULT_SEED;
-  self->roi_type = g_strdup (DEFAULT_ROI_TYPE);
+  self->roi_type = g_quark_from_static_string (DEFAULT_ROI_TYPE);
   self->post_messages = DEFAULT_POST_MESSAGES;
   self->pending = g_array_new (FALSE, FALSE, sizeof (pending_box));
   self->detections = g_array_new (FALSE, FALSE, sizeof (ct_box));

@@ -111,7 +111,7 @@ track_params (const ct_track * t)
 
 void
 gst_corner_track_attach_meta (GstBuffer * buffer, const ct_track * tracks,
-    int n_tracks, const gchar * roi_type, int width, int height)
+    int n_tracks, GQuark roi_type, int width, int height)
 {
   for (int k = 0; k < n_tracks; k++) {
     const ct_track *t = &tracks[k];
@@ -119,8 +119,8 @@ gst_corner_track_attach_meta (GstBuffer * buffer, const ct_track * tracks,
     if (!ct_box_to_rect (&t->box, width, height, &r))
       continue;
     GstVideoRegionOfInterestMeta *meta =
-        gst_buffer_add_video_region_of_interest_meta (buffer, roi_type, r.x,
-        r.y, r.w, r.h);
+        gst_buffer_add_video_region_of_interest_meta_id (buffer, roi_type,
+        r.x, r.y, r.w, r.h);
     if (meta == NULL)
       continue;
     /* id survives elements that copy the meta but drop its params. */

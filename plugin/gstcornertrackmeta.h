@@ -16,7 +16,7 @@ const gchar *gst_corner_track_mode_name (ct_corner_mode mode);
 /* Adds one GstVideoRegionOfInterestMeta per track whose box, clipped to the
  * width x height frame, is not empty; buffer must be writable. */
 void gst_corner_track_attach_meta (GstBuffer * buffer, const ct_track * tracks,
-    int n_tracks, const gchar * roi_type, int width, int height);
+    int n_tracks, GQuark roi_type, int width, int height);
 
 /* The "cornertrack" element message's structure (documented in the element's
  * SECTION comment). */
