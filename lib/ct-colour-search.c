@@ -39,10 +39,9 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
       || !ct_box_inside (b, obs->width, obs->height))
     return;
   float reach = fmaxf (b.w, b.h);
-  ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (b, reach));
   double rho0, rho;
-  ct_box s = ct_mean_shift (obs->map, b, tg->model, CT_MEAN_SHIFT_STEPS,
-      reach, ctx->box_scratch, &rho0, &rho);
+  ct_box s = ct_mean_shift (obs->map, obs->frame, b, tg->model,
+      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho0, &rho);
   tg->box_rho = rho0;
   /* A poor match where the box coasted, on a velocity its target may no
    * longer have (a bounce, a turn): mean shift's basin is about the box's
@@ -50,10 +49,9 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * zero-motion hypothesis, and keeps the better match. */
   if (rho < p->colour_hold && ct_box_inside (last, obs->width, obs->height)
       && (last.x != b.x || last.y != b.y)) {
-    ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (last, reach));
     double rho_last0, rho_last;
-    ct_box t = ct_mean_shift (obs->map, last, tg->model, CT_MEAN_SHIFT_STEPS,
-        reach, ctx->box_scratch, &rho_last0, &rho_last);
+    ct_box t = ct_mean_shift (obs->map, obs->frame, last, tg->model,
+        CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho_last0, &rho_last);
     if (rho_last > rho) {
       s = t;
       rho = rho_last;

@@ -136,10 +136,48 @@ row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
   }
 }
 
+/* The 3-bit level of one channel from its 16.16 value, as clamp255 and
+ * ct_rgb_bin would give it. */
+static inline int
+level3 (int fixed)
+{
+  int v = fixed >> 16;
+  return v < 0 ? 0 : v > 255 ? 7 : v >> 5;
+}
+
+/* fill_row for I420 and NV12: ct_yuv_to_rgb's arithmetic, its chroma terms
+ * computed once for the two pixels that share them and no RGB row between,
+ * since on 1080p video the conversion was a fifth of the frame's time. */
+static void
+fill_row_yuv (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
+{
+  const uint8_t *luma = f->planes[0] + (size_t) y * f->strides[0];
+  bool planar = f->format == CT_FORMAT_I420;
+  const uint8_t *cu = f->planes[1] + (size_t) (y / 2) * f->strides[1];
+  const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2]
+      : cu + 1;
+  int step = planar ? 1 : 2, rv = 0, gv = 0, bv = 0;
+  for (int x = x0; x < x1; x++) {
+    if (x == x0 || (x & 1) == 0) {
+      int d = cu[(x / 2) * step] - 128, e = cv[(x / 2) * step] - 128;
+      rv = 104597 * e + 32768;
+      gv = -25675 * d - 53279 * e + 32768;
+      bv = 132201 * d + 32768;
+    }
+    int c = (luma[x] - 16) * 76309;
+    out[x] = (uint16_t) ((level3 (c + rv) << 6) | (level3 (c + gv) << 3)
+        | level3 (c + bv));
+  }
+}
+
 /* One block row's bins in [x0, x1), at most CT_BINMAP_BLOCK pixels. */
 static void
 fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 {
+  if (f->format == CT_FORMAT_I420 || f->format == CT_FORMAT_NV12) {
+    fill_row_yuv (f, y, x0, x1, out);
+    return;
+  }
   uint8_t rgb[3 * CT_BINMAP_BLOCK];
   row_rgb (f, y, x0, x1, rgb);
   for (int x = x0; x < x1; x++) {

@@ -114,6 +114,11 @@ static bool
 shift_once (const ct_binmap *map, ct_box b, const float *model,
     const float *cand, float *nx_out, float *ny_out)
 {
+  /* A weight a bin, not a pixel: a box has far more pixels than bins. */
+  double weight[CT_HIST_BINS];
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    weight[u] = cand[u] > 0.0f && model[u] > 0.0f
+        ? sqrt ((double) model[u] / cand[u]) : 0.0;
   ellipse e = ellipse_of (map, b);
   float cx = e.cx, cy = e.cy, ax = e.ax, ay = e.ay;
   double sx = 0.0, sy = 0.0, sw = 0.0;
@@ -124,10 +129,9 @@ shift_once (const ct_binmap *map, ct_box b, const float *model,
       float nx = (x - cx) / ax;
       if (nx * nx + ny * ny >= 1.0f)
         continue;
-      uint16_t u = row[x];
-      if (cand[u] <= 0.0f || model[u] <= 0.0f)
+      double w = weight[row[x]];
+      if (w == 0.0)
         continue;
-      double w = sqrt ((double) model[u] / cand[u]);
       sx += w * x;
       sy += w * y;
       sw += w;
@@ -140,15 +144,24 @@ shift_once (const ct_binmap *map, ct_box b, const float *model,
   return true;
 }
 
+static void
+fill_for (ct_binmap *map, const ct_frame *frame, ct_box b)
+{
+  if (frame != NULL)
+    ct_binmap_fill_box (map, frame, b);
+}
+
 ct_box
-ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
-    int max_iterations, float max_shift, float *scratch, double *rho_start,
-    double *rho)
+ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
+    const float *model, int max_iterations, float max_shift, float *scratch,
+    double *rho_start, double *rho)
 {
   ct_box b = start;
+  fill_for (map, frame, b);
   if (max_iterations < 1)
     *rho_start = ct_box_similarity (map, start, model, scratch);
   for (int it = 0; it < max_iterations; it++) {
+    fill_for (map, frame, b);
     memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
     ct_hist_normalise (scratch, box_histogram (map, b, scratch));
     if (it == 0)
@@ -166,6 +179,7 @@ ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
     if (dx * dx + dy * dy < 0.25f)
       break;
   }
+  fill_for (map, frame, b);
   *rho = ct_box_similarity (map, b, model, scratch);
   return b;
 }

@@ -150,8 +150,11 @@ double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
 /* Mean shift of start's centre towards model, at most max_iterations steps
  * and max_shift px on each axis; the box keeps its size. *rho_start and
  * *rho: the coefficients at start (from the first step's histogram) and at
- * the result. The bins must cover start grown by max_shift. */
-ct_box ct_mean_shift (const ct_binmap *map, ct_box start, const float *model,
+ * the result. Each box visited is filled from frame first, so that only
+ * the blocks the search reaches are converted; a NULL frame takes the map as
+ * filled already. */
+ct_box ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
+    const float *model,
     int max_iterations, float max_shift, float *scratch, double *rho_start,
     double *rho);
 

@@ -204,7 +204,7 @@ START_TEST (test_mean_shift_converges)
   ct_box_model (&m, truth, 8.0f, model, scratch);
   ct_box start = { 27, 18, 16, 16 };
   double rho0 = ct_box_similarity (&m, start, model, scratch), rho, first;
-  ct_box got = ct_mean_shift (&m, start, model, 20, 16.0f, scratch, &first,
+  ct_box got = ct_mean_shift (&m, NULL, start, model, 20, 16.0f, scratch, &first,
       &rho);
   ck_assert_double_eq_tol (first, rho0, 1e-9);
   ck_assert_float_eq_tol (got.x, truth.x, 1.0f);
@@ -213,7 +213,7 @@ START_TEST (test_mean_shift_converges)
   ck_assert_double_gt (rho, rho0);
   ck_assert_double_ge (rho, 0.95);
   /* A shorter leash stops it max_shift px from the start on each axis. */
-  got = ct_mean_shift (&m, start, model, 20, 2.0f, scratch, &first, &rho);
+  got = ct_mean_shift (&m, NULL, start, model, 20, 2.0f, scratch, &first, &rho);
   ck_assert_float_eq_tol (got.x, start.x - 2.0f, 1e-4f);
   ck_assert_float_eq_tol (got.y, start.y + 2.0f, 1e-4f);
 }
@@ -549,6 +549,39 @@ START_TEST (test_yuv_and_luma)
 }
 END_TEST
 
+/* The bin map's YUV rows skip the RGB row; their bins must be exactly
+ * those of ct_yuv_to_rgb, over the whole range of Y, U and V, and for an odd
+ * width, whose last pixel has a chroma sample of its own. */
+START_TEST (test_yuv_bins_match_conversion)
+{
+  enum { W = 67, H = 64, CW = (W + 1) / 2, CH = H / 2 };
+  static uint8_t y[W * H], u[CW * CH], v[CW * CH], uv[2 * CW * CH];
+  uint32_t s = 12345;
+  for (int i = 0; i < W * H; i++)
+    y[i] = (uint8_t) ((s = s * 1664525u + 1013904223u) >> 24);
+  for (int i = 0; i < CW * CH; i++) {
+    u[i] = uv[2 * i] = (uint8_t) ((s = s * 1664525u + 1013904223u) >> 24);
+    v[i] = uv[2 * i + 1] = (uint8_t) ((s = s * 1664525u + 1013904223u) >> 24);
+  }
+  ct_frame i420 = { CT_FORMAT_I420, W, H, { y, u, v }, { W, CW, CW } };
+  ct_frame nv12 = { CT_FORMAT_NV12, W, H, { y, uv, NULL }, { W, 2 * CW, 0 } };
+  const ct_frame *frames[] = { &i420, &nv12 };
+  for (int k = 0; k < 2; k++) {
+    ct_binmap map = { 0 };
+    ck_assert (ct_binmap_resize (&map, W, H));
+    ct_binmap_fill (&map, frames[k], 0, 0, W, H);
+    for (int r = 0; r < H; r++)
+      for (int c = 0; c < W; c++) {
+        int rgb[3], ci = (r / 2) * CW + c / 2;
+        ct_yuv_to_rgb (y[r * W + c], u[ci], v[ci], rgb);
+        ck_assert_uint_eq (map.bins[r * W + c],
+            ct_rgb_bin (rgb[0], rgb[1], rgb[2]));
+      }
+    ct_binmap_release (&map);
+  }
+}
+END_TEST
+
 START_TEST (test_frame_validate)
 {
   static uint8_t buf[64 * 64 * 4];
@@ -616,6 +649,7 @@ math_suite (void)
   suite_add_tcase (s, prop);
   TCase *frame = tcase_create ("frame");
   tcase_add_test (frame, test_yuv_and_luma);
+  tcase_add_test (frame, test_yuv_bins_match_conversion);
   tcase_add_test (frame, test_frame_validate);
   suite_add_tcase (s, frame);
   return s;
