@@ -19,14 +19,61 @@ clamp255 (int v)
   return v < 0 ? 0 : v > 255 ? 255 : v;
 }
 
+/* 16.16 fixed point of the BT.601 limited-range matrix: a channel is
+ * (luma_term (y) + its chroma term) >> 16, clamped. The chroma terms are
+ * those of one U, V sample, which two pixels of a row share. */
+typedef struct {
+  int r, g, b;
+} chroma_terms;
+
+static inline int
+luma_term (int y)
+{
+  return (y - 16) * 76309;
+}
+
+static inline chroma_terms
+chroma_of (int u, int v)
+{
+  int d = u - 128, e = v - 128;
+  chroma_terms t = { 104597 * e + 32768, -25675 * d - 53279 * e + 32768,
+    132201 * d + 32768 };
+  return t;
+}
+
 void
 ct_yuv_to_rgb (int y, int u, int v, int rgb[3])
 {
-  /* 16.16 fixed point of the BT.601 limited-range matrix. */
-  int c = (y - 16) * 76309, d = u - 128, e = v - 128;
-  rgb[0] = clamp255 ((c + 104597 * e + 32768) >> 16);
-  rgb[1] = clamp255 ((c - 25675 * d - 53279 * e + 32768) >> 16);
-  rgb[2] = clamp255 ((c + 132201 * d + 32768) >> 16);
+  int c = luma_term (y);
+  chroma_terms t = chroma_of (u, v);
+  rgb[0] = clamp255 ((c + t.r) >> 16);
+  rgb[1] = clamp255 ((c + t.g) >> 16);
+  rgb[2] = clamp255 ((c + t.b) >> 16);
+}
+
+/* One row of an I420 or NV12 frame: its luma and its chroma samples, U at
+ * u[(x / 2) * step] and V at v[(x / 2) * step]. */
+typedef struct {
+  const uint8_t *y, *u, *v;
+  int step;
+} yuv_row;
+
+static yuv_row
+yuv_row_at (const ct_frame *f, int y)
+{
+  bool planar = f->format == CT_FORMAT_I420;
+  yuv_row r;
+  r.y = f->planes[0] + (size_t) y * f->strides[0];
+  r.u = f->planes[1] + (size_t) (y / 2) * f->strides[1];
+  r.v = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2] : r.u + 1;
+  r.step = planar ? 1 : 2;
+  return r;
+}
+
+static inline chroma_terms
+chroma_at (const yuv_row *r, int x)
+{
+  return chroma_of (r->u[(x / 2) * r->step], r->v[(x / 2) * r->step]);
 }
 
 void
@@ -107,7 +154,7 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
 static void
 row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
 {
-  int r, g, b, bpp, rgb[3];
+  int r, g, b, bpp;
   const uint8_t *row = f->planes[0] + (size_t) y * f->strides[0];
   if (packed_layout (f->format, &r, &g, &b, &bpp)) {
     const uint8_t *p = row + (size_t) x0 * bpp;
@@ -123,16 +170,17 @@ row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
       out[0] = out[1] = out[2] = row[x];
     return;
   }
-  bool planar = f->format == CT_FORMAT_I420;
-  const uint8_t *cu = f->planes[1] + (size_t) (y / 2) * f->strides[1];
-  const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2]
-      : cu + 1;
-  int step = planar ? 1 : 2;
+  /* The chroma terms once for the two pixels that share them: the
+   * detector converts whole frames. */
+  yuv_row yr = yuv_row_at (f, y);
+  chroma_terms t = { 0, 0, 0 };
   for (int x = x0; x < x1; x++, out += 3) {
-    ct_yuv_to_rgb (row[x], cu[(x / 2) * step], cv[(x / 2) * step], rgb);
-    out[0] = (uint8_t) rgb[0];
-    out[1] = (uint8_t) rgb[1];
-    out[2] = (uint8_t) rgb[2];
+    if (x == x0 || (x & 1) == 0)
+      t = chroma_at (&yr, x);
+    int c = luma_term (yr.y[x]);
+    out[0] = (uint8_t) clamp255 ((c + t.r) >> 16);
+    out[1] = (uint8_t) clamp255 ((c + t.g) >> 16);
+    out[2] = (uint8_t) clamp255 ((c + t.b) >> 16);
   }
 }
 
@@ -145,28 +193,20 @@ level3 (int fixed)
   return v < 0 ? 0 : v > 255 ? 7 : v >> 5;
 }
 
-/* fill_row for I420 and NV12: ct_yuv_to_rgb's arithmetic, its chroma terms
- * computed once for the two pixels that share them and no RGB row between,
- * since on 1080p video the conversion was a fifth of the frame's time. */
+/* fill_row for I420 and NV12: ct_yuv_to_rgb's arithmetic with no RGB row
+ * between, since on 1080p video the conversion was a fifth of the frame's
+ * time. */
 static void
 fill_row_yuv (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 {
-  const uint8_t *luma = f->planes[0] + (size_t) y * f->strides[0];
-  bool planar = f->format == CT_FORMAT_I420;
-  const uint8_t *cu = f->planes[1] + (size_t) (y / 2) * f->strides[1];
-  const uint8_t *cv = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2]
-      : cu + 1;
-  int step = planar ? 1 : 2, rv = 0, gv = 0, bv = 0;
+  yuv_row yr = yuv_row_at (f, y);
+  chroma_terms t = { 0, 0, 0 };
   for (int x = x0; x < x1; x++) {
-    if (x == x0 || (x & 1) == 0) {
-      int d = cu[(x / 2) * step] - 128, e = cv[(x / 2) * step] - 128;
-      rv = 104597 * e + 32768;
-      gv = -25675 * d - 53279 * e + 32768;
-      bv = 132201 * d + 32768;
-    }
-    int c = (luma[x] - 16) * 76309;
-    out[x] = (uint16_t) ((level3 (c + rv) << 6) | (level3 (c + gv) << 3)
-        | level3 (c + bv));
+    if (x == x0 || (x & 1) == 0)
+      t = chroma_at (&yr, x);
+    int c = luma_term (yr.y[x]);
+    out[x] = (uint16_t) ((level3 (c + t.r) << 6) | (level3 (c + t.g) << 3)
+        | level3 (c + t.b));
   }
 }
 

@@ -549,10 +549,11 @@ START_TEST (test_yuv_and_luma)
 }
 END_TEST
 
-/* The bin map's YUV rows skip the RGB row; their bins must be exactly
- * those of ct_yuv_to_rgb, over the whole range of Y, U and V, and for an odd
+/* The bin map's YUV rows skip the RGB row, and the RGB rows share each
+ * chroma sample's terms between two pixels; both must give exactly what
+ * ct_yuv_to_rgb gives, over the whole range of Y, U and V, and for an odd
  * width, whose last pixel has a chroma sample of its own. */
-START_TEST (test_yuv_bins_match_conversion)
+START_TEST (test_yuv_rows_match_conversion)
 {
   enum { W = 67, H = 64, CW = (W + 1) / 2, CH = H / 2 };
   static uint8_t y[W * H], u[CW * CH], v[CW * CH], uv[2 * CW * CH];
@@ -566,16 +567,20 @@ START_TEST (test_yuv_bins_match_conversion)
   ct_frame i420 = { CT_FORMAT_I420, W, H, { y, u, v }, { W, CW, CW } };
   ct_frame nv12 = { CT_FORMAT_NV12, W, H, { y, uv, NULL }, { W, 2 * CW, 0 } };
   const ct_frame *frames[] = { &i420, &nv12 };
+  static uint8_t packed[3 * W * H];
   for (int k = 0; k < 2; k++) {
     ct_binmap map = { 0 };
     ck_assert (ct_binmap_resize (&map, W, H));
     ct_binmap_fill (&map, frames[k], 0, 0, W, H);
+    ck_assert_int_eq (ct_frame_to_rgb (frames[k], packed, 3 * W, NULL), CT_OK);
     for (int r = 0; r < H; r++)
       for (int c = 0; c < W; c++) {
         int rgb[3], ci = (r / 2) * CW + c / 2;
+        const uint8_t *p = packed + 3 * (r * W + c);
         ct_yuv_to_rgb (y[r * W + c], u[ci], v[ci], rgb);
         ck_assert_uint_eq (map.bins[r * W + c],
             ct_rgb_bin (rgb[0], rgb[1], rgb[2]));
+        ck_assert (p[0] == rgb[0] && p[1] == rgb[1] && p[2] == rgb[2]);
       }
     ct_binmap_release (&map);
   }
@@ -649,7 +654,7 @@ math_suite (void)
   suite_add_tcase (s, prop);
   TCase *frame = tcase_create ("frame");
   tcase_add_test (frame, test_yuv_and_luma);
-  tcase_add_test (frame, test_yuv_bins_match_conversion);
+  tcase_add_test (frame, test_yuv_rows_match_conversion);
   tcase_add_test (frame, test_frame_validate);
   suite_add_tcase (s, frame);
   return s;
