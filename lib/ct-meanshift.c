@@ -157,9 +157,10 @@ ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
     double *rho_start, double *rho)
 {
   ct_box b = start;
-  fill_for (map, frame, b);
-  if (max_iterations < 1)
+  if (max_iterations < 1) {
+    fill_for (map, frame, start);
     *rho_start = ct_box_similarity (map, start, model, scratch);
+  }
   for (int it = 0; it < max_iterations; it++) {
     fill_for (map, frame, b);
     memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);

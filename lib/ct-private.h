@@ -154,9 +154,8 @@ double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
  * the blocks the search reaches are converted; a NULL frame takes the map as
  * filled already. */
 ct_box ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
-    const float *model,
-    int max_iterations, float max_shift, float *scratch, double *rho_start,
-    double *rho);
+    const float *model, int max_iterations, float max_shift, float *scratch,
+    double *rho_start, double *rho);
 
 /* Mean-shift steps at most per frame; it stops earlier once a step moves the
  * box less than half a pixel. */

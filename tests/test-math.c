@@ -204,8 +204,8 @@ START_TEST (test_mean_shift_converges)
   ct_box_model (&m, truth, 8.0f, model, scratch);
   ct_box start = { 27, 18, 16, 16 };
   double rho0 = ct_box_similarity (&m, start, model, scratch), rho, first;
-  ct_box got = ct_mean_shift (&m, NULL, start, model, 20, 16.0f, scratch, &first,
-      &rho);
+  ct_box got = ct_mean_shift (&m, NULL, start, model, 20, 16.0f, scratch,
+      &first, &rho);
   ck_assert_double_eq_tol (first, rho0, 1e-9);
   ck_assert_float_eq_tol (got.x, truth.x, 1.0f);
   ck_assert_float_eq_tol (got.y, truth.y, 1.0f);
@@ -213,7 +213,8 @@ START_TEST (test_mean_shift_converges)
   ck_assert_double_gt (rho, rho0);
   ck_assert_double_ge (rho, 0.95);
   /* A shorter leash stops it max_shift px from the start on each axis. */
-  got = ct_mean_shift (&m, NULL, start, model, 20, 2.0f, scratch, &first, &rho);
+  got = ct_mean_shift (&m, NULL, start, model, 20, 2.0f, scratch, &first,
+      &rho);
   ck_assert_float_eq_tol (got.x, start.x - 2.0f, 1e-4f);
   ck_assert_float_eq_tol (got.y, start.y + 2.0f, 1e-4f);
 }
@@ -572,7 +573,8 @@ START_TEST (test_yuv_rows_match_conversion)
     ct_binmap map = { 0 };
     ck_assert (ct_binmap_resize (&map, W, H));
     ct_binmap_fill (&map, frames[k], 0, 0, W, H);
-    ck_assert_int_eq (ct_frame_to_rgb (frames[k], packed, 3 * W, NULL), CT_OK);
+    ck_assert_int_eq (ct_frame_to_rgb (frames[k], packed, 3 * W, NULL),
+        CT_OK);
     for (int r = 0; r < H; r++)
       for (int c = 0; c < W; c++) {
         int rgb[3], ci = (r / 2) * CW + c / 2;
