@@ -30,8 +30,11 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
       if (k <= 0.0f)
         continue;
       uint16_t u = row[x];
-      if (scratch != NULL && dense[u] == 0.0f)
-        scratch->touched[scratch->n_touched++] = u;
+      if (scratch != NULL) {
+        /* Without a branch: the first touch of a bin is unpredictable. */
+        scratch->touched[scratch->n_touched] = u;
+        scratch->n_touched += dense[u] == 0.0f;
+      }
       dense[u] += k;
       total += k;
     }
