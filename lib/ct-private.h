@@ -100,7 +100,9 @@ void ct_binmap_new_frame (ct_binmap *map);
  * not 512 bins. */
 typedef struct {
   float dense[CT_HIST_BINS];
-  uint16_t touched[CT_HIST_BINS];
+  /* One slot more than bins: every pixel writes the next slot before the
+   * count moves on, also once all 512 are listed. */
+  uint16_t touched[CT_HIST_BINS + 1];
   int n_touched;
 } ct_hist_scratch;
 

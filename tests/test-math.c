@@ -130,6 +130,25 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
   }
   for (int u = 0; u < CT_HIST_BINS; u++)
     ck_assert_float_eq (scratch.dense[u], 0.0f);
+  /* A patch holding every one of the 512 bins fills the list of touched
+   * bins to its end, and each later pixel still writes the slot past it:
+   * UBSan's bounds check (meson test --setup asan) fails without that
+   * slot. */
+  enum { S = 64 };
+  static uint16_t all[S * S];
+  for (int i = 0; i < S * S; i++)
+    all[i] = (uint16_t) (i % CT_HIST_BINS); /* 8 rows hold every bin */
+  ct_binmap m = { S, S, all, NULL, 0 };
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    ref[u] = 1.0f / CT_HIST_BINS;
+  ct_patch_histogram (&m, 32.0f, 32.0f, 40.0f, hist);
+  int present = 0;
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    present += hist[u] > 0.0f;
+  ck_assert_int_eq (present, CT_HIST_BINS);
+  ck_assert_double_eq_tol (ct_patch_bhattacharyya (&m, 32.0f, 32.0f, 40.0f,
+          ref, &scratch), ct_bhattacharyya (hist, ref), 1e-5);
+  ck_assert_int_eq (scratch.n_touched, CT_HIST_BINS);
 }
 END_TEST
 
