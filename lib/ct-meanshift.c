@@ -144,13 +144,6 @@ shift_once (const ct_binmap *map, ct_box b, const float *model,
   return true;
 }
 
-static void
-fill_for (ct_binmap *map, const ct_frame *frame, ct_box b)
-{
-  if (frame != NULL)
-    ct_binmap_fill_box (map, frame, b);
-}
-
 ct_box
 ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
     const float *model, int max_iterations, float max_shift, float *scratch,
@@ -158,11 +151,11 @@ ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
 {
   ct_box b = start;
   if (max_iterations < 1) {
-    fill_for (map, frame, start);
+    ct_binmap_fill_box (map, frame, start);
     *rho_start = ct_box_similarity (map, start, model, scratch);
   }
   for (int it = 0; it < max_iterations; it++) {
-    fill_for (map, frame, b);
+    ct_binmap_fill_box (map, frame, b);
     memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
     ct_hist_normalise (scratch, box_histogram (map, b, scratch));
     if (it == 0)
@@ -180,7 +173,7 @@ ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
     if (dx * dx + dy * dy < 0.25f)
       break;
   }
-  fill_for (map, frame, b);
+  ct_binmap_fill_box (map, frame, b);
   *rho = ct_box_similarity (map, b, model, scratch);
   return b;
 }

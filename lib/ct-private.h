@@ -77,7 +77,8 @@ void ct_yuv_to_rgb (int y, int u, int v, int rgb[3]);
 
 /* Makes map->bins valid inside [x0, x1) x [y0, y1) (clipped) for frame:
  * fills the blocks there not yet filled since ct_binmap_new_frame(). Safe
- * from several threads at once. */
+ * from several threads at once. A map without stamps, its bins written by
+ * the caller, counts as filled, and frame is not read. */
 void ct_binmap_fill (ct_binmap *map, const ct_frame *frame, int x0, int y0,
     int x1, int y1);
 
@@ -153,8 +154,7 @@ double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
  * and max_shift px on each axis; the box keeps its size. *rho_start and
  * *rho: the coefficients at start (from the first step's histogram) and at
  * the result. Each box visited is filled from frame first, so that only
- * the blocks the search reaches are converted; a NULL frame takes the map as
- * filled already. */
+ * the blocks the search reaches are converted (ct_binmap_fill). */
 ct_box ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
     const float *model, int max_iterations, float max_shift, float *scratch,
     double *rho_start, double *rho);
