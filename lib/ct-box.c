@@ -5,7 +5,6 @@
 
 #include <math.h>
 
-#include "ct-sort.h"
 
 bool
 ct_box_valid (const ct_box *b)
@@ -119,17 +118,49 @@ ct_box_centre_inside (ct_box b, int width, int height)
   return !(cx < 0 || cy < 0 || cx >= width || cy >= height);
 }
 
-static bool
-float_less (const void *a, const void *b)
+/* The k-th smallest of v[0..n), by Hoare's selection (Wirth's form): every
+ * element before k ends no greater, every one after no smaller. Linear on
+ * average, where a sort is quadratic: the camera's median runs over every
+ * tracked feature of the frame. */
+static float
+select_kth (float *v, int n, int k)
 {
-  return *(const float *) a < *(const float *) b;
+  int lo = 0, hi = n - 1;
+  while (lo < hi) {
+    float pivot = v[lo + (hi - lo) / 2];
+    int i = lo, j = hi;
+    while (i <= j) {
+      while (v[i] < pivot)
+        i++;
+      while (pivot < v[j])
+        j--;
+      if (i <= j) {
+        float t = v[i];
+        v[i++] = v[j];
+        v[j--] = t;
+      }
+    }
+    if (k <= j)
+      hi = j;
+    else if (k >= i)
+      lo = i;
+    else
+      break;
+  }
+  return v[k];
 }
 
 float
 ct_median (float *v, int n)
 {
-  ct_sort (v, (size_t) n, sizeof *v, float_less);
-  return n % 2 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
+  float upper = select_kth (v, n, n / 2);
+  if (n % 2)
+    return upper;
+  /* The lower middle is the largest of what the selection left below. */
+  float lower = v[0];
+  for (int i = 1; i < n / 2; i++)
+    lower = v[i] > lower ? v[i] : lower;
+  return 0.5f * (lower + upper);
 }
 
 bool

@@ -17,4 +17,12 @@
     return failed == 0 ? 0 : 1;                                     \
   }
 
+/* qsort's comparison of floats, for tests that check an order. */
+static inline int
+ct_check_cmp_float (const void *a, const void *b)
+{
+  float x = *(const float *) a, y = *(const float *) b;
+  return (x > y) - (x < y);
+}
+
 #endif

@@ -71,13 +71,6 @@ process (ct_klt *klt, const uint8_t *img, int stride)
       err.message);
 }
 
-static int
-cmp_float (const void *a, const void *b)
-{
-  float x = *(const float *) a, y = *(const float *) b;
-  return (x > y) - (x < y);
-}
-
 START_TEST (test_subpixel_shift)
 {
   static uint8_t a[W * H], b[W * H];
@@ -97,8 +90,8 @@ START_TEST (test_subpixel_shift)
       dy[k++] = f[i].dy;
     }
   ck_assert_int_ge (k, 100);
-  qsort (dx, k, sizeof *dx, cmp_float);
-  qsort (dy, k, sizeof *dy, cmp_float);
+  qsort (dx, k, sizeof *dx, ct_check_cmp_float);
+  qsort (dy, k, sizeof *dy, ct_check_cmp_float);
   ck_assert_float_le (fabsf (dx[k / 2] - 2.3f), 0.05f);
   ck_assert_float_le (fabsf (dy[k / 2] + 1.7f), 0.05f);
   ct_klt_free (klt);
@@ -108,7 +101,7 @@ END_TEST
 START_TEST (test_global_motion)
 {
   /* The whole image shifts by (6.4, -3.2) px: the phase correlation finds
-   * it within one pixel of the coarse level it works on (4 px here; 0.9 px
+   * it within one pixel of the coarse level it works on (4 px here; 1.1 px
    * off, measured); a single frame has no motion yet. */
   static uint8_t a[W * H], b[W * H];
   shift s0 = { 0, 0 }, s1 = { 6.4f, -3.2f };
@@ -124,13 +117,59 @@ START_TEST (test_global_motion)
   ck_assert_int_eq (ct_klt_global_motion (klt, &dx, &dy, &response, NULL),
       CT_OK);
   printf ("global %f %f %f\n", dx, dy, response);
-  printf ("global %f %f %f\n", dx, dy, response);
   ck_assert_double_le (fabs (dx - 6.4), 4.0);
   ck_assert_double_le (fabs (dy + 3.2), 4.0);
   ck_assert_int_eq (ct_klt_global_level (klt), 2);
   ck_assert_double_gt (response, 0.1);
   ck_assert_int_eq (ct_klt_global_motion (NULL, &dx, &dy, NULL, NULL),
       CT_ERR_INVALID);
+  ct_klt_free (klt);
+}
+END_TEST
+
+/* The spectrum kept from the frame before gives what a fresh transform of
+ * both frames gives, and asking twice for one frame changes nothing. */
+START_TEST (test_global_motion_kept_spectrum)
+{
+  static uint8_t a[W * H], b[W * H], c[W * H];
+  shift s0 = { 0, 0 }, s1 = { 6.4f, -3.2f }, s2 = { 9.0f, 2.0f };
+  render (a, W, warp_shift, &s0);
+  render (b, W, warp_shift, &s1);
+  render (c, W, warp_shift, &s2);
+  ct_klt *kept = new_klt (), *fresh = new_klt ();
+  double dx, dy, r, fx, fy, fr, again_x, again_y;
+  process (kept, a, W);
+  process (kept, b, W);
+  ck_assert_int_eq (ct_klt_global_motion (kept, &dx, &dy, &r, NULL), CT_OK);
+  process (kept, c, W);
+  ck_assert_int_eq (ct_klt_global_motion (kept, &dx, &dy, &r, NULL), CT_OK);
+  ck_assert_int_eq (ct_klt_global_motion (kept, &again_x, &again_y, NULL,
+          NULL), CT_OK);
+  process (fresh, b, W);
+  process (fresh, c, W);
+  ck_assert_int_eq (ct_klt_global_motion (fresh, &fx, &fy, &fr, NULL), CT_OK);
+  printf ("kept %f %f, fresh %f %f\n", dx, dy, fx, fy);
+  ck_assert (dx == fx && dy == fy && r == fr);
+  ck_assert (again_x == dx && again_y == dy);
+  ck_assert_double_le (fabs (dx - 2.6), 4.0);
+  ck_assert_double_le (fabs (dy - 5.2), 4.0);
+  ct_klt_free (kept);
+  ct_klt_free (fresh);
+}
+END_TEST
+
+/* A full-HD frame's transform would cost four times a PETS frame's: wide
+ * frames go one level up. */
+START_TEST (test_global_level_wide)
+{
+  static uint8_t wide[1920 * 16];
+  ct_klt *klt = new_klt ();
+  ct_gray_view v = { wide, 1920, 16, 1920 };
+  ck_assert_int_eq (ct_klt_process (klt, &v, NULL, 0, NULL), CT_OK);
+  ck_assert_int_eq (ct_klt_global_level (klt), 3);
+  v.width = 1280;
+  ck_assert_int_eq (ct_klt_process (klt, &v, NULL, 0, NULL), CT_OK);
+  ck_assert_int_eq (ct_klt_global_level (klt), 2);
   ct_klt_free (klt);
 }
 END_TEST
@@ -158,7 +197,7 @@ START_TEST (test_rotation)
     res[k++] = hypotf (f[i].x - ex, f[i].y - ey);
   }
   ck_assert_int_ge (k, 100);
-  qsort (res, k, sizeof *res, cmp_float);
+  qsort (res, k, sizeof *res, ct_check_cmp_float);
   ck_assert_float_le (res[k / 2], 0.2f);
   /* Nine in ten fit the rotation within 0.2 px. */
   ck_assert_float_le (res[(k * 9) / 10], 0.2f);
@@ -364,6 +403,8 @@ klt_suite (void)
   TCase *motion = tcase_create ("motion");
   tcase_add_test (motion, test_subpixel_shift);
   tcase_add_test (motion, test_global_motion);
+  tcase_add_test (motion, test_global_motion_kept_spectrum);
+  tcase_add_test (motion, test_global_level_wide);
   tcase_add_test (motion, test_rotation);
   tcase_add_test (motion, test_ids_stable);
   suite_add_tcase (s, motion);

@@ -414,6 +414,26 @@ START_TEST (test_zones_equal_counts)
 }
 END_TEST
 
+/* The selection's median is the sorted array's middle, or the mean of its
+ * two middles, for every size, with ties (values drawn from few levels). */
+START_TEST (test_median_matches_sort)
+{
+  ct_rng r;
+  ct_rng_seed (&r, 5);
+  static float v[600], sorted[600];
+  for (int n = 1; n <= 600; n += (n < 40 ? 1 : 37)) {
+    for (int levels = 3; levels <= 1000; levels *= 10) {
+      for (int i = 0; i < n; i++)
+        v[i] = sorted[i] = (float) (int) (ct_rng_uniform (&r) * levels) - 7.5f;
+      qsort (sorted, (size_t) n, sizeof *sorted, ct_check_cmp_float);
+      float want = n % 2 ? sorted[n / 2]
+          : 0.5f * (sorted[n / 2 - 1] + sorted[n / 2]);
+      ck_assert_float_eq (ct_median (v, n), want);
+    }
+  }
+}
+END_TEST
+
 START_TEST (test_zones_too_few_points)
 {
   ct_pt pts[3] = { { 10, 10 }, { 50, 10 }, { 90, 40 } };
@@ -663,6 +683,7 @@ math_suite (void)
   tcase_add_test (init, test_zones_quadrants);
   tcase_add_test (init, test_zones_equal_counts);
   tcase_add_test (init, test_zones_too_few_points);
+  tcase_add_test (init, test_median_matches_sort);
   suite_add_tcase (s, init);
   TCase *est = tcase_create ("estimate");
   tcase_add_test (est, test_normalise);

@@ -3,6 +3,7 @@
  * exception; OpenCV types never leave this file. */
 #include "ct-klt.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <utility>
@@ -31,8 +32,11 @@ struct ct_klt {
   std::vector<float> residual, back_residual;
   std::vector<ct_klt_feature> feats, out;
 
-  /* The global motion's scratch: two coarse levels as float, the window. */
-  cv::Mat coarse_prev, coarse_cur, hann;
+  /* The global motion's: the coarse level as float, the window, and the
+   * spectra of this frame and of the frame before, kept so that each
+   * frame is transformed once. spec_frame is the frame spec_prev is of. */
+  uint64_t frame = 0, spec_frame = 0;
+  cv::Mat coarse, hann, spec_prev, spec_cur, cross, corr;
 };
 
 extern "C" void
@@ -139,6 +143,7 @@ static void
 forget (ct_klt *klt)
 {
   klt->have_prev = false;
+  klt->spec_frame = 0;
   klt->feats.clear ();
   klt->out.clear ();
 }
@@ -332,6 +337,7 @@ ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
     std::swap (klt->feats, klt->out);
     std::swap (klt->pyr_prev, klt->pyr_cur);
     klt->have_prev = true;
+    klt->frame++;
     return CT_OK;
   } catch (const cv::Exception &e) {
     forget (klt);
@@ -354,13 +360,60 @@ ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
 static int
 coarse_level (const ct_klt *klt)
 {
-  return klt->params.pyramid_levels < 2 ? klt->params.pyramid_levels : 2;
+  /* The transform's cost follows the level's area, and a pixel of any
+   * level is enough, as the features refine it: frames wider than 1280 px
+   * go one level up while the pyramid has one. */
+  int top = klt->params.pyramid_levels, level = top < 2 ? top : 2;
+  while (level < top && (klt->width >> level) > 320)
+    level++;
+  return level;
 }
 
 extern "C" int
 ct_klt_global_level (const ct_klt *klt)
 {
   return klt != NULL ? coarse_level (klt) : 0;
+}
+
+/* The windowed spectrum of one coarse level, into out. */
+static void
+spectrum (ct_klt *klt, const cv::Mat &level, cv::Mat &out)
+{
+  level.convertTo (klt->coarse, CV_32F);
+  if (klt->hann.size () != level.size ())
+    cv::createHanningWindow (klt->hann, level.size (), CV_32F);
+  cv::multiply (klt->coarse, klt->hann, klt->coarse);
+  cv::dft (klt->coarse, out, cv::DFT_COMPLEX_OUTPUT);
+}
+
+/* The peak of the correlation surface, with its sub-pixel centroid over the
+ * 3x3 around it (the surface wraps), as a shift in [-size/2, size/2). */
+static cv::Point2d
+peak (const cv::Mat &c, double *response)
+{
+  cv::Point at;
+  cv::minMaxLoc (c, NULL, NULL, NULL, &at);
+  double sw = 0.0, sx = 0.0, sy = 0.0;
+  for (int dy = -2; dy <= 2; dy++) {
+    const float *row = c.ptr<float> ((at.y + dy + c.rows) % c.rows);
+    for (int dx = -2; dx <= 2; dx++) {
+      double v = row[(at.x + dx + c.cols) % c.cols];
+      sw += v;
+      sx += v * dx;
+      sy += v * dy;
+    }
+  }
+  *response = sw;
+  cv::Point2d s (at.x, at.y);
+  if (sw > 0.0) {
+    s.x += sx / sw;
+    s.y += sy / sw;
+  }
+  if (s.x >= c.cols / 2.0)
+    s.x -= c.cols;
+  if (s.y >= c.rows / 2.0)
+    s.y -= c.rows;
+  return s;
 }
 
 extern "C" ct_status
@@ -382,19 +435,33 @@ ct_klt_global_motion (ct_klt *klt, double *dx, double *dy, double *response,
     const cv::Mat &cur = klt->pyr_prev[at], &prev = klt->pyr_cur[at];
     if (cur.size () != prev.size () || cur.cols < 8 || cur.rows < 8)
       return CT_OK;
-    prev.convertTo (klt->coarse_prev, CV_32F);
-    cur.convertTo (klt->coarse_cur, CV_32F);
-    if (klt->hann.size () != cur.size ())
-      cv::createHanningWindow (klt->hann, cur.size (), CV_32F);
+    /* The frame before's spectrum is kept unless that frame was skipped
+     * (or this one is asked for twice). */
+    if (klt->spec_frame + 1 != klt->frame || klt->spec_prev.size () !=
+        cv::Size (cur.cols, cur.rows))
+      spectrum (klt, prev, klt->spec_prev);
+    spectrum (klt, cur, klt->spec_cur);
+    /* The normalised cross-power spectrum (Kuglin and Hines, 1975): its
+     * inverse peaks at the shift of cur from prev. */
+    cv::mulSpectrums (klt->spec_cur, klt->spec_prev, klt->cross, 0, true);
+    for (int y = 0; y < klt->cross.rows; y++) {
+      cv::Vec2f *row = klt->cross.ptr<cv::Vec2f> (y);
+      for (int x = 0; x < klt->cross.cols; x++) {
+        float m = std::hypot (row[x][0], row[x][1]);
+        row[x] = m > 1e-12f ? row[x] / m : cv::Vec2f (0.0f, 0.0f);
+      }
+    }
+    cv::idft (klt->cross, klt->corr, cv::DFT_REAL_OUTPUT | cv::DFT_SCALE);
+    std::swap (klt->spec_prev, klt->spec_cur);
+    klt->spec_frame = klt->frame;
     double r = 0.0;
-    cv::Point2d s = cv::phaseCorrelate (klt->coarse_prev, klt->coarse_cur,
-        klt->hann, &r);
+    cv::Point2d s = peak (klt->corr, &r);
     double scale = (double) (1 << level);
     if (std::isfinite (s.x) && std::isfinite (s.y)) {
       *dx = s.x * scale;
       *dy = s.y * scale;
       if (response != NULL)
-        *response = r;
+        *response = std::min (std::max (r, 0.0), 1.0);
     }
     return CT_OK;
   } catch (const cv::Exception &e) {

@@ -98,7 +98,8 @@ ct_status ct_klt_global_motion (ct_klt *klt, double *dx, double *dy,
     double *response, ct_error *err);
 
 /* The pyramid level ct_klt_global_motion works on: 2 (a quarter of the
- * size), or fewer when the pyramid has fewer. */
+ * size), 3 for frames wider than 1280 px, or fewer when the pyramid has
+ * fewer. */
 int ct_klt_global_level (const ct_klt *klt);
 
 /* This frame's features, sorted by id: the live ones (tracked, new) and those

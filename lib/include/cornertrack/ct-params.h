@@ -91,9 +91,9 @@ typedef struct {
    * that share it) is added to the AR(2) branch of eq. 5 and to a coasting
    * box, whose own last motion excludes the camera's of its frame; a lost
    * corner under a shaking or panning camera then moves with the image.
-   * 0, the default: eq. 5 as written, the last motion alone. Over six
-   * seeds 1 raised the mean success AUC by 0.023 but lost the ball of ball1
-   * on one seed (docs/parameters.md). */
+   * The default since the box search's second start holds ball1's ball
+   * (docs/parameters.md: over eight seeds the mean success AUC rises by
+   * 0.016, deer's by 0.18). 0: eq. 5 as written, the last motion alone. */
   int camera_motion;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
