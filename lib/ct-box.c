@@ -5,7 +5,6 @@
 
 #include <math.h>
 
-
 bool
 ct_box_valid (const ct_box *b)
 {

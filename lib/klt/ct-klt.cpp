@@ -387,7 +387,8 @@ spectrum (ct_klt *klt, const cv::Mat &level, cv::Mat &out)
 }
 
 /* The peak of the correlation surface, with its sub-pixel centroid over the
- * 3x3 around it (the surface wraps), as a shift in [-size/2, size/2). */
+ * 5x5 around it as cv::phaseCorrelate takes it (the surface wraps), as a
+ * shift in [-size/2, size/2). */
 static cv::Point2d
 peak (const cv::Mat &c, double *response)
 {

@@ -93,7 +93,7 @@ typedef struct {
    * corner under a shaking or panning camera then moves with the image.
    * The default since the box search's second start holds ball1's ball
    * (docs/parameters.md: over eight seeds the mean success AUC rises by
-   * 0.016, deer's by 0.18). 0: eq. 5 as written, the last motion alone. */
+   * 0.013, deer's by 0.16). 0: eq. 5 as written, the last motion alone. */
   int camera_motion;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
