@@ -20,7 +20,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # swung between 0.18 and 0.6 with the seed alone until camera_motion.
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
-    "otb_deer": 0.491, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
+    "otb_deer": 0.537, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
     "otb_subway": 0.170, "otb_suv": 0.260, "vot2015_ball1": 0.733,
     "vot_bag": 0.448,
 }
