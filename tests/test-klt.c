@@ -101,7 +101,7 @@ END_TEST
 START_TEST (test_global_motion)
 {
   /* The whole image shifts by (6.4, -3.2) px: the phase correlation finds
-   * it within one pixel of the coarse level it works on (4 px here; 1.1 px
+   * it within one pixel of the coarse level it works on (4 px here; 0.9 px
    * off, measured); a single frame has no motion yet. */
   static uint8_t a[W * H], b[W * H];
   shift s0 = { 0, 0 }, s1 = { 6.4f, -3.2f };
@@ -158,8 +158,8 @@ START_TEST (test_global_motion_kept_spectrum)
 }
 END_TEST
 
-/* A full-HD frame's transform would cost four times a PETS frame's: wide
- * frames go one level up. */
+/* A full-HD frame's level 2 is nearly five times a PETS frame's in area:
+ * wide frames go one level up. */
 START_TEST (test_global_level_wide)
 {
   static uint8_t wide[1920 * 16];
