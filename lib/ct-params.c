@@ -23,7 +23,7 @@ ct_params_init (ct_params *p)
   p->reassoc_motion = 0.75;
   p->motion_ratio = 0.35;
   p->figure_ground = 1;
-  p->camera_motion = 1;
+  p->camera_motion = 0;
   p->resample_threshold = 2.0;
   p->window_margin = 4.0;
   p->proposal_correction = 0;

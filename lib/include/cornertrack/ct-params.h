@@ -91,9 +91,9 @@ typedef struct {
    * that share it) is added to the AR(2) branch of eq. 5 and to a coasting
    * box, whose own last motion excludes the camera's of its frame; a lost
    * corner under a shaking or panning camera then moves with the image.
-   * The default since the box search's second start holds ball1's ball
-   * (docs/parameters.md: over eight seeds the mean success AUC rises by
-   * 0.013, deer's by 0.16). 0: eq. 5 as written, the last motion alone. */
+   * 0, the default: eq. 5 as written, the last motion alone. Over eight
+   * seeds 1 raises the mean success AUC by 0.013, all of it deer's (+0.16),
+   * while six sequences lose up to 0.024 (docs/parameters.md). */
   int camera_motion;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
