@@ -24,6 +24,7 @@ ct_params_init (ct_params *p)
   p->motion_ratio = 0.35;
   p->figure_ground = 1;
   p->camera_motion = 0;
+  p->keypoint_recovery = 1;
   p->resample_threshold = 2.0;
   p->window_margin = 4.0;
   p->proposal_correction = 0;
@@ -70,6 +71,7 @@ static const ct_param_range ranges[] = {
   DOUBLE_FIELD (motion_ratio, 0.0, 1.0),
   INT_FIELD (figure_ground, 0, 1),
   INT_FIELD (camera_motion, 0, 1),
+  INT_FIELD (keypoint_recovery, 0, 1),
   DOUBLE_FIELD (resample_threshold, 0.0, 1000.0),
   DOUBLE_FIELD (window_margin, 0.0, 100.0),
   INT_FIELD (proposal_correction, 0, 1),

@@ -9,6 +9,7 @@
 
 #include "ct-box.h"
 #include "ct-klt.h"
+#include "ct-recover.h"
 #include "ct-tracker.h"
 
 #define CT_HIST_BINS 512 /* RGB 8x8x8, sec. 5 */
@@ -288,6 +289,7 @@ typedef struct {
   float *ref;        /* n_corners * 512: H*_{k-1}, colour reference */
   float *model;      /* 512: the whole box's colour, for the box search */
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
+  ct_keymodel keys;  /* its first box's keypoints (keypoint_recovery) */
 
   float box_vx, box_vy; /* the box's last measured motion, px per frame,
                          * less the camera's */
@@ -360,6 +362,12 @@ typedef struct {
 bool ct_target_alloc (ct_target *tg, const ct_params *p);
 void ct_target_release (ct_target *tg);
 
+/* Places the corners in box by its zones (sec. 4.3), on this frame's
+ * features, with the Gaussian prior around them, and takes their colour
+ * references; returns how many found a feature. */
+int ct_target_place_corners (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, ct_box box);
+
 /* Places the corners of a pending target (sec. 4.3) on this frame. */
 void ct_target_init (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx);
@@ -372,6 +380,20 @@ void ct_target_step (ct_target *tg, const ct_observation *obs,
 
 /* Copies the estimate and each corner's mode into tg->published. */
 void ct_target_publish_corners (ct_target *tg, int n);
+
+/* keypoint_recovery (ct-recover.c): a lost target's consensus among this
+ * frame's n keypoints, taken when it lies within the target's larger side
+ * per frame unseen of its last seen box, overlaps no tracked target of the
+ * n_slots in all past duplicate_iou, and matches the box's colour model by
+ * colour_hold at least; its box then moves there, its corners are placed
+ * again and it tracks. True when it moved. */
+bool ct_target_recover (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, const ct_keypoint *kps, int n, ct_recover_scratch *s,
+    const ct_target *all, int n_slots);
+
+/* The window ct_target_recover's keypoints are searched in: every box whose
+ * centre it accepts. */
+ct_box ct_recover_window (const ct_target *tg);
 
 /* ---- association (ct-associate.c), the choice of eq. 5's branch ---- */
 

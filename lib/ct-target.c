@@ -30,6 +30,8 @@ ct_target_alloc (ct_target *tg, const ct_params *p)
   tg->followed = calloc (n, sizeof *tg->followed);
   tg->ref = calloc (n * CT_HIST_BINS, sizeof *tg->ref);
   tg->model = calloc (CT_HIST_BINS, sizeof *tg->model);
+  if (p->keypoint_recovery && !ct_keymodel_alloc (&tg->keys))
+    return false;
   return tg->particles && tg->spare && tg->logw && tg->w && tg->logw_free
       && tg->logq && tg->index && tg->est && tg->prev && tg->assoc
       && tg->proposal && tg->published && tg->visible && tg->followed
@@ -55,6 +57,7 @@ ct_target_release (ct_target *tg)
   free (tg->followed);
   free (tg->ref);
   free (tg->model);
+  ct_keymodel_release (&tg->keys);
   memset (tg, 0, sizeof *tg);
 }
 
@@ -104,12 +107,12 @@ gather_start_features (const ct_target *tg, const ct_observation *obs,
   return count;
 }
 
-void
-ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
+int
+ct_target_place_corners (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, ct_box box)
 {
   const ct_params *p = ctx->p;
   int n = p->n_corners, np = p->n_particles;
-  ct_box box = ct_box_clip (tg->box, obs->width, obs->height);
   ct_box inner;
   int count = gather_start_features (tg, obs, ctx, box, &inner);
   ct_init_zones (ctx->near, ctx->zone_index, count, inner, n, ctx->rng,
@@ -143,6 +146,17 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   float h = (float) p->patch_radius;
   ct_fill_bins_around (obs, tg->est, (size_t) n, h);
   update_reference (tg, obs, n, h);
+  ct_target_publish_corners (tg, n);
+  return anchored;
+}
+
+void
+ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
+{
+  const ct_params *p = ctx->p;
+  int n = p->n_corners;
+  ct_box box = ct_box_clip (tg->box, obs->width, obs->height);
+  int anchored = ct_target_place_corners (tg, obs, ctx, box);
 
   tg->box = box;
   tg->box_vx = tg->box_vy = 0.0f;
@@ -151,7 +165,6 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   ct_box_model (obs->map, box, m, tg->model, ctx->box_scratch);
   tg->box_rho = -1.0;
 
-  ct_target_publish_corners (tg, n);
   tg->confidence = (float) anchored / n;
   tg->state = CT_TRACK_TRACKING;
   tg->lost_streak = 0;

@@ -60,6 +60,11 @@ struct ct_tracker {
   int n_ignored, first_ignored; /* the last frame's detections not taken */
   ct_gallery gallery;   /* the lost tracks, for re-identification */
   ct_autoinit *autoinit; /* the detector-free start, or NULL when off */
+
+  ct_orb *orb;          /* keypoint_recovery's, or NULL when off */
+  ct_recover_scratch recover;
+  int *started;         /* the slots started this frame */
+  int n_started;
 };
 
 static double
@@ -138,10 +143,12 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
   t->motion_scratch = calloc (4 * (size_t) p->klt.max_features,
       sizeof *t->motion_scratch);
   t->lapsed = calloc (nt, sizeof *t->lapsed);
+  t->started = calloc (nt, sizeof *t->started);
 
   t->pool = ct_pool_new (pool_threads (p));
   bool ok = t->targets && t->tracks && t->dropped && t->regions && t->boxes
-      && t->stepped && t->motion_scratch && t->lapsed && t->pool
+      && t->stepped && t->motion_scratch && t->lapsed && t->started
+      && t->pool
       && ct_match_scratch_alloc (&t->match, p->max_targets)
       && ct_gallery_alloc (&t->gallery, p->max_targets);
   if (ok) {
@@ -153,9 +160,18 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
   }
   for (size_t i = 0; ok && i < nt; i++)
     ok = ct_target_alloc (&t->targets[i], p);
+  if (ok && p->keypoint_recovery)
+    ok = ct_recover_scratch_alloc (&t->recover);
   if (!ok) {
     ct_tracker_free (t);
     return ct_error_set (err, CT_ERR_NOMEM, "tracker: out of memory");
+  }
+  if (p->keypoint_recovery) {
+    st = ct_orb_new (CT_RECOVER_KEYPOINTS, &t->orb, err);
+    if (st != CT_OK) {
+      ct_tracker_free (t);
+      return st;
+    }
   }
   if (p->auto_init == CT_AUTO_INIT_MOTION) {
     st = ct_autoinit_new (p, &t->autoinit, err);
@@ -178,6 +194,8 @@ ct_tracker_free (ct_tracker *t)
       ct_target_release (&t->targets[i]);
   ct_klt_free (t->klt);
   ct_autoinit_free (t->autoinit);
+  ct_orb_free (t->orb);
+  ct_recover_scratch_release (&t->recover);
   ct_pool_free (t->pool);
   for (int w = 0; w < t->n_workers; w++)
     worker_release (&t->workers[w]);
@@ -190,6 +208,7 @@ ct_tracker_free (ct_tracker *t)
   free (t->stepped);
   free (t->motion_scratch);
   free (t->lapsed);
+  free (t->started);
   ct_match_scratch_release (&t->match);
   ct_gallery_release (&t->gallery);
 
@@ -478,6 +497,7 @@ static int
 start_and_choose (ct_tracker *t, const ct_observation *obs)
 {
   int n = 0;
+  t->n_started = 0;
   for (int i = 0; i < t->p.max_targets; i++) {
     ct_target *tg = &t->targets[i];
     if (tg->phase == CT_TARGET_FREE)
@@ -489,6 +509,8 @@ start_and_choose (ct_tracker *t, const ct_observation *obs)
         /* The whole initial box lies outside the frame. */
         tg->phase = CT_TARGET_FREE;
         t->dropped[t->n_dropped++] = tg->id;
+      } else {
+        t->started[t->n_started++] = i;
       }
       continue;
     }
@@ -590,6 +612,40 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
   return process_frame (t, colour, gray, err);
 }
 
+/* keypoint_recovery: the targets started this frame take their keypoint
+ * models, and the lost ones are sought by theirs (ct-recover.h), each in
+ * its own window. Runs after the parallel steps, in slot order, as it
+ * reads every target. */
+static ct_status
+recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
+    ct_error *err)
+{
+  const ct_keypoint *kps;
+  int n;
+  ct_status st;
+  for (int k = 0; k < t->n_started; k++) {
+    ct_target *tg = &t->targets[t->started[k]];
+    st = ct_orb_detect (t->orb, gray, ct_keymodel_window (tg->box), &kps,
+        &n, err);
+    if (st != CT_OK)
+      return st;
+    ct_keymodel_build (&tg->keys, kps, n, tg->box);
+  }
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_target *tg = &t->targets[i];
+    if (tg->phase != CT_TARGET_ACTIVE || tg->state != CT_TRACK_LOST
+        || tg->keys.n_fg < 2)
+      continue;
+    st = ct_orb_detect (t->orb, gray, ct_recover_window (tg), &kps, &n, err);
+    if (st != CT_OK)
+      return st;
+    ct_step_ctx *ctx = context_for (t, i, &t->workers[0], true);
+    ct_target_recover (tg, obs, ctx, kps, n, &t->recover, t->targets,
+        t->p.max_targets);
+  }
+  return CT_OK;
+}
+
 /* One frame after its checks: the KLT pass, the targets' steps, duplicates
  * and dropping. */
 static ct_status
@@ -635,6 +691,8 @@ process_frame (ct_tracker *t, const ct_frame *colour,
   int n_stepped = start_and_choose (t, &obs);
   frame_job job = { t, &obs };
   ct_pool_run (t->pool, n_stepped, step_target, &job);
+  if (t->orb != NULL && (st = recover (t, &obs, gray, err)) != CT_OK)
+    return st;
   suppress_duplicates (t);
   for (int i = 0; i < t->p.max_targets; i++) {
     ct_target *tg = &t->targets[i];

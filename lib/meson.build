@@ -1,11 +1,12 @@
-# The C++ over OpenCV: the KLT shim and the motion detector, each behind a
-# C API.
+# The C++ over OpenCV: the KLT shim, the motion detector and the ORB
+# keypoints of keypoint recovery, each behind a C API.
 add_languages('cpp', native : false)
 cxx = meson.get_compiler('cpp')
 
 # Debian ships opencv4.pc only with the libopencv-dev metapackage, which pulls
-# in twenty modules we do not use; the three we need are found directly
-# (video holds both the optical flow and the background subtractor).
+# in twenty modules we do not use; the four we need are found directly
+# (video holds both the optical flow and the background subtractor;
+# features2d, whose library video's already depends on, holds ORB).
 opencv_dep = dependency('opencv4', version : '>= 4.6', required : false)
 if not opencv_dep.found()
   opencv_inc = '/usr/include/opencv4'
@@ -18,6 +19,7 @@ if not opencv_dep.found()
       cxx.find_library('opencv_core'),
       cxx.find_library('opencv_imgproc'),
       cxx.find_library('opencv_video'),
+      cxx.find_library('opencv_features2d'),
     ])
 endif
 
@@ -55,6 +57,7 @@ ct_sources = files(
   'ct-particles.c',
   'ct-pool.c',
   'ct-proposal.c',
+  'ct-recover.c',
   'ct-reid.c',
   'ct-rng.c',
   'ct-shape.c',
@@ -63,6 +66,7 @@ ct_sources = files(
   'ct-tracker.c',
   'klt/ct-klt.cpp',
   'detect/ct-detect.cpp',
+  'keypoints/ct-orb.cpp',
 )
 
 # Users of the library see the public headers only, both as

@@ -138,6 +138,7 @@ enum
   PROP_DUPLICATE_IOU,
   PROP_N_THREADS,
   PROP_CAMERA_MOTION,
+  PROP_KEYPOINT_RECOVERY,
   PROP_TARGETS,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
@@ -657,6 +658,7 @@ static const struct
   {PROP_DUPLICATE_IOU, "duplicate_iou"},
   {PROP_N_THREADS, "n_threads"},
   {PROP_CAMERA_MOTION, "camera_motion"},
+  {PROP_KEYPOINT_RECOVERY, "keypoint_recovery"},
   {PROP_PROBATION, "probation"},
   {PROP_DETECTION_IOU, "detection_iou"},
   {PROP_DETECTION_GAIN, "detection_gain"},
@@ -1059,6 +1061,19 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
       g_param_spec_boolean ("camera-motion", "Camera motion",
           "Add the camera's motion to lost corners and coasting boxes "
           "(applies at start)", def.camera_motion, TRACKER_FLAGS));
+  /**
+   * GstCornerTrack:keypoint-recovery:
+   *
+   * Not in the paper: a lost target is sought in the whole frame by the ORB
+   * keypoints of its first box, matched and voted for as CMT does, within
+   * its larger side per frame lost of where it was last tracked; found, and
+   * matching its colour model by colour-hold, its box moves there and its
+   * corners are placed again.
+   */
+  g_object_class_install_property (gobject_class, PROP_KEYPOINT_RECOVERY,
+      g_param_spec_boolean ("keypoint-recovery", "Keypoint recovery",
+          "Seek a lost target by the ORB keypoints of its first box "
+          "(applies at start)", def.keypoint_recovery, TRACKER_FLAGS));
   /**
    * GstCornerTrack:n-threads:
    *

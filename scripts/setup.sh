@@ -9,6 +9,7 @@ packages=(
   # build
   gcc g++ meson ninja-build pkg-config libglib2.0-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-video-dev
+  libopencv-features2d-dev
   libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
   # tests (Check; gst-check comes with libgstreamer1.0-dev) and the
   # valgrind test setup

@@ -11,6 +11,7 @@ lib_tests = {
   'klt' : ['test-klt.c'],
   'math' : ['test-math.c'],
   'proposal' : ['test-proposal.c'],
+  'recover' : ['test-recover.c'],
   'scenes' : ['test-scenes.c'],
   'threads' : ['test-threads.c'],
   'tracker' : ['test-tracker.c'],

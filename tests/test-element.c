@@ -710,7 +710,8 @@ GST_START_TEST (test_properties)
     g_object_set (e, ints[i], (gint) (3 + i), NULL);
   for (guint i = 0; i < G_N_ELEMENTS (doubles); i++)
     g_object_set (e, doubles[i], values[i], NULL);
-  g_object_set (e, "proposal-correction", TRUE, "camera-motion", TRUE, NULL);
+  g_object_set (e, "proposal-correction", TRUE, "camera-motion", TRUE,
+      "keypoint-recovery", !def.keypoint_recovery, NULL);
   for (guint i = 0; i < G_N_ELEMENTS (ints); i++) {
     gint v;
     g_object_get (e, ints[i], &v, NULL);
@@ -721,11 +722,12 @@ GST_START_TEST (test_properties)
     g_object_get (e, doubles[i], &v, NULL);
     fail_unless_equals_float (v, values[i]);
   }
-  gboolean camera;
+  gboolean camera, recovery;
   g_object_get (e, "proposal-correction", &correction, "camera-motion",
-      &camera, NULL);
+      &camera, "keypoint-recovery", &recovery, NULL);
   fail_unless (correction);
   fail_unless (camera);
+  fail_unless_equals_int (recovery, !def.keypoint_recovery);
   /* n-threads: 0 for the cores, up to the library's limit. */
   GParamSpecInt *threads = G_PARAM_SPEC_INT (g_object_class_find_property
       (G_OBJECT_GET_CLASS (e), "n-threads"));

@@ -1,0 +1,269 @@
+/* The keypoint model of a target and its consensus of votes (ct-recover.h).
+ * Plain C: the descriptors are compared by popcount. */
+#include "ct-recover.h"
+
+#include "ct-private.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Pairs the scale's median is taken over at most. */
+#define MAX_PAIRS 4096
+
+bool
+ct_keymodel_alloc (ct_keymodel *m)
+{
+  m->kps = calloc (CT_RECOVER_KEYPOINTS, sizeof *m->kps);
+  m->ox = calloc (CT_RECOVER_KEYPOINTS, sizeof *m->ox);
+  m->oy = calloc (CT_RECOVER_KEYPOINTS, sizeof *m->oy);
+  m->n_fg = m->n = 0;
+  return m->kps && m->ox && m->oy;
+}
+
+void
+ct_keymodel_release (ct_keymodel *m)
+{
+  free (m->kps);
+  free (m->ox);
+  free (m->oy);
+  memset (m, 0, sizeof *m);
+}
+
+bool
+ct_recover_scratch_alloc (ct_recover_scratch *s)
+{
+  size_t k = CT_RECOVER_KEYPOINTS;
+  s->match = calloc (k, sizeof *s->match);
+  s->dist = calloc (k, sizeof *s->dist);
+  s->px = calloc (k, sizeof *s->px);
+  s->py = calloc (k, sizeof *s->py);
+  s->vx = calloc (k, sizeof *s->vx);
+  s->vy = calloc (k, sizeof *s->vy);
+  s->ratios = calloc (MAX_PAIRS, sizeof *s->ratios);
+  return s->match && s->dist && s->px && s->py && s->vx && s->vy
+      && s->ratios;
+}
+
+void
+ct_recover_scratch_release (ct_recover_scratch *s)
+{
+  free (s->match);
+  free (s->dist);
+  free (s->px);
+  free (s->py);
+  free (s->vx);
+  free (s->vy);
+  free (s->ratios);
+  memset (s, 0, sizeof *s);
+}
+
+void
+ct_keymodel_build (ct_keymodel *m, const ct_keypoint *kps, int n, ct_box box)
+{
+  if (n > CT_RECOVER_KEYPOINTS)
+    n = CT_RECOVER_KEYPOINTS;
+  float cx = box.x + box.w / 2, cy = box.y + box.h / 2;
+  int fg = 0;
+  for (int j = 0; j < n; j++)
+    if (ct_box_contains (&box, kps[j].x, kps[j].y)) {
+      m->kps[fg] = kps[j];
+      m->ox[fg] = kps[j].x - cx;
+      m->oy[fg++] = kps[j].y - cy;
+    }
+  int k = fg;
+  for (int j = 0; j < n; j++)
+    if (!ct_box_contains (&box, kps[j].x, kps[j].y))
+      m->kps[k++] = kps[j];
+  m->n_fg = fg;
+  m->n = k;
+}
+
+static int
+hamming (const uint8_t *a, const uint8_t *b)
+{
+  int d = 0;
+  for (int i = 0; i < CT_ORB_BYTES; i += 8) {
+    uint64_t x, y;
+    memcpy (&x, a + i, 8);
+    memcpy (&y, b + i, 8);
+    d += __builtin_popcountll (x ^ y);
+  }
+  return d;
+}
+
+/* Each frame keypoint's nearest model keypoint, kept when it is of the box
+ * and passes CMT's two tests; a model keypoint keeps its closest frame
+ * keypoint. Returns the matches, their positions in s->px, s->py and their
+ * model indices in s->match[0..]. */
+static int
+match (const ct_keymodel *m, const ct_keypoint *kps, int n,
+    ct_recover_scratch *s)
+{
+  for (int i = 0; i < m->n_fg; i++)
+    s->match[i] = -1;
+  for (int j = 0; j < n; j++) {
+    int d1 = CT_ORB_BYTES * 8 + 1, d2 = d1, best = -1;
+    for (int i = 0; i < m->n; i++) {
+      int d = hamming (kps[j].d, m->kps[i].d);
+      if (d < d1) {
+        d2 = d1;
+        d1 = d;
+        best = i;
+      } else if (d < d2) {
+        d2 = d;
+      }
+    }
+    if (best < 0 || best >= m->n_fg || d1 > CT_RECOVER_MAX_BITS
+        || !((float) d1 < CT_RECOVER_RATIO * (float) d2))
+      continue;
+    if (s->match[best] < 0 || d1 < s->dist[best]) {
+      s->match[best] = j;
+      s->dist[best] = d1;
+    }
+  }
+  /* Compacted in model order, which keeps the result independent of the
+   * frame keypoints' order among equals. */
+  int k = 0;
+  for (int i = 0; i < m->n_fg; i++)
+    if (s->match[i] >= 0) {
+      const ct_keypoint *f = &kps[s->match[i]];
+      s->px[k] = f->x;
+      s->py[k] = f->y;
+      s->match[k++] = i;
+    }
+  return k;
+}
+
+/* The median ratio of the matches' pairwise distances to the model's. */
+static float
+scale_of (const ct_keymodel *m, ct_recover_scratch *s, int k)
+{
+  int n = 0;
+  for (int a = 0; a < k && n < MAX_PAIRS; a++)
+    for (int b = a + 1; b < k && n < MAX_PAIRS; b++) {
+      int ia = s->match[a], ib = s->match[b];
+      float dm = hypotf (m->ox[ia] - m->ox[ib], m->oy[ia] - m->oy[ib]);
+      if (dm < 1.0f)
+        continue;
+      s->ratios[n++] = hypotf (s->px[a] - s->px[b], s->py[a] - s->py[b]) / dm;
+    }
+  return n > 0 ? ct_median (s->ratios, n) : 1.0f;
+}
+
+bool
+ct_keymodel_locate (const ct_keymodel *m, const ct_keypoint *kps, int n,
+    ct_recover_scratch *s, float *cx, float *cy, int *votes)
+{
+  *votes = 0;
+  if (m->n_fg < 2)
+    return false;
+  if (n > CT_RECOVER_KEYPOINTS)
+    n = CT_RECOVER_KEYPOINTS;
+  int k = match (m, kps, n, s);
+  if (k < 2)
+    return false;
+  float scale = scale_of (m, s, k);
+  for (int a = 0; a < k; a++) {
+    int i = s->match[a];
+    s->vx[a] = s->px[a] - scale * m->ox[i];
+    s->vy[a] = s->py[a] - scale * m->oy[i];
+  }
+  /* The vote with the most others near it; the first among equals. */
+  float r2 = CT_RECOVER_CLUSTER * CT_RECOVER_CLUSTER;
+  int best = 0, best_count = 0;
+  for (int a = 0; a < k; a++) {
+    int c = 0;
+    for (int b = 0; b < k; b++) {
+      float ex = s->vx[a] - s->vx[b], ey = s->vy[a] - s->vy[b];
+      c += ex * ex + ey * ey <= r2;
+    }
+    if (c > best_count) {
+      best_count = c;
+      best = a;
+    }
+  }
+  if (best_count < 2 || 10 * best_count <= m->n_fg)
+    return false;
+  double sx = 0.0, sy = 0.0;
+  for (int b = 0; b < k; b++) {
+    float ex = s->vx[best] - s->vx[b], ey = s->vy[best] - s->vy[b];
+    if (ex * ex + ey * ey <= r2) {
+      sx += s->vx[b];
+      sy += s->vy[b];
+    }
+  }
+  *cx = (float) (sx / best_count);
+  *cy = (float) (sy / best_count);
+  *votes = best_count;
+  return true;
+}
+
+ct_box
+ct_keymodel_window (ct_box box)
+{
+  return ct_box_grow (box, fmaxf (box.w, box.h));
+}
+
+/* A target moves its own size in a frame at most: the window widens by
+ * that for every frame it has not been seen. */
+static float
+reach (const ct_target *tg)
+{
+  const ct_box *seen = &tg->seen_box;
+  return (float) (tg->unseen + 1) * fmaxf (seen->w, seen->h);
+}
+
+ct_box
+ct_recover_window (const ct_target *tg)
+{
+  /* The centres within reach, and the box around each. */
+  const ct_box *seen = &tg->seen_box;
+  float r = reach (tg), cx = seen->x + seen->w / 2, cy = seen->y + seen->h / 2;
+  float hw = tg->box.w / 2 + r, hh = tg->box.h / 2 + r;
+  ct_box w = { cx - hw, cy - hh, 2 * hw, 2 * hh };
+  return w;
+}
+
+bool
+ct_target_recover (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, const ct_keypoint *kps, int n, ct_recover_scratch *s,
+    const ct_target *all, int n_slots)
+{
+  float cx, cy;
+  int votes;
+  if (!ct_keymodel_locate (&tg->keys, kps, n, s, &cx, &cy, &votes))
+    return false;
+  const ct_box *seen = &tg->seen_box;
+  if (hypotf (cx - (seen->x + seen->w / 2), cy - (seen->y + seen->h / 2))
+      > reach (tg))
+    return false;
+  ct_box b = { cx - tg->box.w / 2, cy - tg->box.h / 2, tg->box.w,
+    tg->box.h };
+  if (!ct_box_centre_inside (b, obs->width, obs->height))
+    return false;
+  /* Where another target is tracked, the keypoints are most likely its:
+   * duplicates are not started, as ct_tracker's suppression would lose one
+   * of the two again. */
+  for (int j = 0; j < n_slots; j++) {
+    const ct_target *o = &all[j];
+    if (o != tg && o->phase == CT_TARGET_ACTIVE && o->state != CT_TRACK_LOST
+        && ct_box_iou (o->box, b) > ctx->p->duplicate_iou)
+      return false;
+  }
+  b = ct_box_clip (b, obs->width, obs->height);
+  /* Its colour must agree as well: keypoints alone mistake a look-alike
+   * for the target where the first box held few of them. */
+  ct_binmap_fill_box (obs->map, obs->frame, b);
+  double rho = ct_box_similarity (obs->map, b, tg->model, ctx->box_scratch);
+  if (!(rho >= ctx->p->colour_hold))
+    return false;
+  int anchored = ct_target_place_corners (tg, obs, ctx, b);
+  tg->box = b;
+  tg->box_vx = tg->box_vy = 0.0f;
+  tg->confidence = (float) anchored / ctx->p->n_corners;
+  tg->box_rho = rho;
+  tg->state = CT_TRACK_TRACKING;
+  tg->lost_streak = 0;
+  return true;
+}
