@@ -122,8 +122,8 @@ match (const ct_keymodel *m, const ct_keypoint *kps, int n,
       s->dist[best] = d1;
     }
   }
-  /* Compacted in model order, which keeps the result independent of the
-   * frame keypoints' order among equals. */
+  /* Compacted in model order: the first of equal consensuses is then the
+   * model's, whatever order ORB lists the frame's keypoints in. */
   int k = 0;
   for (int i = 0; i < m->n_fg; i++)
     if (s->match[i] >= 0) {

@@ -16,11 +16,12 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # the figures of docs/evaluation.md, and raised on 2026-12-15 where the
 # defaults of that day (model_update, the box search's second start) did
 # better; none was lowered. Each guard is the three seeds' mean less 0.05
-# (MOTA: 0.1) or less twice its standard error, whichever is more: deer
-# swings between 0.18 and 0.6 with the seed alone.
+# (MOTA: 0.1) or less twice its standard error, whichever is more. Deer's
+# was raised on 2026-12-15 with keypoint recovery (0.567, 0.596, 0.530):
+# without it, seed 3 loses the deer (0.184) and the mean falls under it.
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
-    "otb_deer": 0.183, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
+    "otb_deer": 0.514, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
     "otb_subway": 0.170, "otb_suv": 0.260, "vot2015_ball1": 0.733,
     "vot_bag": 0.448,
 }

@@ -33,10 +33,12 @@ random_descriptor (uint8_t *d, unsigned *state)
     d[i] = (uint8_t) (rand_r (state) >> 7);
 }
 
-/* 40 keypoints inside the box (100, 80, 60x40), 60 outside it. */
+/* 40 keypoints inside the box (100, 80, 60x40), 60 outside it, drawn from
+ * seed, and the model built from them. */
 static int
-first_frame (ct_keypoint *kps, ct_box *box, unsigned *state)
+first_frame (ct_keypoint *kps, ct_box *box, unsigned seed)
 {
+  unsigned s = seed, *state = &s;
   *box = (ct_box) { 100, 80, 60, 40 };
   int n = 0;
   for (; n < 40; n++) {
@@ -49,16 +51,15 @@ first_frame (ct_keypoint *kps, ct_box *box, unsigned *state)
     kps[n].y = (float) (rand_r (state) % 300);
     random_descriptor (kps[n].d, state);
   }
+  ct_keymodel_build (&model, kps, n, *box);
   return n;
 }
 
 START_TEST (test_locate_moved_and_scaled)
 {
-  unsigned state = 3;
   ct_keypoint first[100], now[100];
   ct_box box;
-  int n = first_frame (first, &box, &state);
-  ct_keymodel_build (&model, first, n, box);
+  int n = first_frame (first, &box, 3);
   ck_assert_int_eq (model.n_fg, 40);
   ck_assert_int_eq (model.n, 100);
 
@@ -83,11 +84,9 @@ END_TEST
 
 START_TEST (test_background_does_not_vote)
 {
-  unsigned state = 5;
   ct_keypoint first[100];
   ct_box box;
-  int n = first_frame (first, &box, &state);
-  ct_keymodel_build (&model, first, n, box);
+  int n = first_frame (first, &box, 5);
   float x, y;
   int votes;
   /* Only the background is in view: its keypoints match their own. */
@@ -110,11 +109,9 @@ END_TEST
 
 START_TEST (test_consensus_needs_a_tenth)
 {
-  unsigned state = 7;
   ct_keypoint first[100];
   ct_box box;
-  int n = first_frame (first, &box, &state);
-  ct_keymodel_build (&model, first, n, box);
+  first_frame (first, &box, 7);
   float x, y;
   int votes;
   /* Four of 40 is a tenth, not more: CMT reports no target. */
@@ -234,9 +231,17 @@ START_TEST (test_orb_window_and_arguments)
     inside += ct_box_contains (&object, kps[j].x, kps[j].y);
   }
   ck_assert_int_gt (inside, 10);
-  ct_box away = { -500, -500, 20, 20 };
+  ct_box away = { -500, -500, 20, 20 }, huge = { -3e9f, -3e9f, 6e9f, 6e9f };
   ck_assert_int_eq (ct_orb_detect (orb, &g, away, &kps, &n, &err), CT_OK);
   ck_assert_int_eq (n, 0);
+  ct_box nan = { NAN, 0, 10, 10 };
+  ck_assert_int_eq (ct_orb_detect (orb, &g, nan, &kps, &n, &err), CT_OK);
+  ck_assert_int_eq (n, 0);
+  /* A window wider than int reaches is the whole frame. */
+  ck_assert_int_eq (ct_orb_detect (orb, &g, huge, &kps, &n, &err), CT_OK);
+  int in_huge = n;
+  ck_assert_int_eq (ct_orb_detect (orb, &g, all, &kps, &n, &err), CT_OK);
+  ck_assert_int_eq (in_huge, n);
   ck_assert_int_eq (ct_orb_detect (orb, NULL, all, &kps, &n, &err),
       CT_ERR_INVALID);
   ct_gray_view narrow = { gray, W, H, W - 1 };

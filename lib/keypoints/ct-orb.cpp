@@ -82,13 +82,20 @@ ct_orb_detect (ct_orb *orb, const ct_gray_view *frame, ct_box roi,
     /* ORB finds no keypoint within its patch's reach of the image's edge:
      * the region is grown by that much, so that its own edge is searched. */
     int f = frame->width > HALVE_ABOVE ? 2 : 1, edge = f * EDGE;
-    int x0 = (int) std::floor (roi.x) - edge, y0 = (int) std::floor (roi.y)
-        - edge;
-    int x1 = (int) std::ceil (roi.x + roi.w) + edge;
-    int y1 = (int) std::ceil (roi.y + roi.h) + edge;
-    cv::Rect r = cv::Rect (x0, y0, x1 - x0, y1 - y0)
-        & cv::Rect (0, 0, frame->width, frame->height);
     orb->kps.clear ();
+    if (!(std::isfinite (roi.x) && std::isfinite (roi.y)
+            && std::isfinite (roi.w) && std::isfinite (roi.h)))
+      return CT_OK;
+    /* Clamped to the frame before the casts: a window that has widened for
+     * long reaches far beyond it. */
+    auto at = [] (float v, int hi) {
+      return (int) std::min (std::max (v, 0.0f), (float) hi);
+    };
+    int x0 = at (std::floor (roi.x) - edge, frame->width);
+    int y0 = at (std::floor (roi.y) - edge, frame->height);
+    int x1 = at (std::ceil (roi.x + roi.w) + edge, frame->width);
+    int y1 = at (std::ceil (roi.y + roi.h) + edge, frame->height);
+    cv::Rect r (x0, y0, x1 - x0, y1 - y0);
     if (r.width <= 2 * edge || r.height <= 2 * edge)
       return CT_OK;
     cv::Mat in = img (r);
