@@ -77,6 +77,7 @@ ct_keymodel_build (ct_keymodel *m, const ct_keypoint *kps, int n, ct_box box)
       m->kps[k++] = kps[j];
   m->n_fg = fg;
   m->n = k;
+  m->built = true;
 }
 
 static int

@@ -28,6 +28,7 @@ typedef struct {
                       * background's */
   float *ox, *oy;    /* n_fg offsets from the first box's centre */
   int n_fg, n;
+  bool built;        /* taken for the track in its slot */
 } ct_keymodel;
 
 /* Per call of ct_keymodel_locate, for a frame of CT_RECOVER_KEYPOINTS. */

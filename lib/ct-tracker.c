@@ -63,8 +63,7 @@ struct ct_tracker {
 
   ct_orb *orb;          /* keypoint_recovery's, or NULL when off */
   ct_recover_scratch recover;
-  int *started;         /* the slots started this frame */
-  int n_started;
+  int search_from;      /* the slot the next lost target is sought from */
 };
 
 static double
@@ -143,12 +142,10 @@ ct_tracker_new (const ct_params *p, ct_rng *rng, ct_tracker **out,
   t->motion_scratch = calloc (4 * (size_t) p->klt.max_features,
       sizeof *t->motion_scratch);
   t->lapsed = calloc (nt, sizeof *t->lapsed);
-  t->started = calloc (nt, sizeof *t->started);
 
   t->pool = ct_pool_new (pool_threads (p));
   bool ok = t->targets && t->tracks && t->dropped && t->regions && t->boxes
-      && t->stepped && t->motion_scratch && t->lapsed && t->started
-      && t->pool
+      && t->stepped && t->motion_scratch && t->lapsed && t->pool
       && ct_match_scratch_alloc (&t->match, p->max_targets)
       && ct_gallery_alloc (&t->gallery, p->max_targets);
   if (ok) {
@@ -208,7 +205,6 @@ ct_tracker_free (ct_tracker *t)
   free (t->stepped);
   free (t->motion_scratch);
   free (t->lapsed);
-  free (t->started);
   ct_match_scratch_release (&t->match);
   ct_gallery_release (&t->gallery);
 
@@ -262,6 +258,7 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   tg->duplicate = false;
   tg->duplicate_streak = 0;
   tg->tentative = false;
+  tg->keys.built = false;
   tg->hits = tg->misses = 0;
   tg->reid_pending = false;
   tg->seen_box = *box;
@@ -376,9 +373,13 @@ ct_tracker_restart (ct_tracker *t)
   ct_klt_reset (t->klt);
   if (t->autoinit != NULL)
     ct_autoinit_reset (t->autoinit);
+  /* A model's offsets are in the pixels it was taken in: each target takes
+   * one again on its new start. */
   for (int i = 0; i < t->p.max_targets; i++)
-    if (t->targets[i].phase == CT_TARGET_ACTIVE)
+    if (t->targets[i].phase == CT_TARGET_ACTIVE) {
       t->targets[i].phase = CT_TARGET_PENDING;
+      t->targets[i].keys.built = false;
+    }
 }
 
 ct_status
@@ -497,7 +498,6 @@ static int
 start_and_choose (ct_tracker *t, const ct_observation *obs)
 {
   int n = 0;
-  t->n_started = 0;
   for (int i = 0; i < t->p.max_targets; i++) {
     ct_target *tg = &t->targets[i];
     if (tg->phase == CT_TARGET_FREE)
@@ -509,8 +509,6 @@ start_and_choose (ct_tracker *t, const ct_observation *obs)
         /* The whole initial box lies outside the frame. */
         tg->phase = CT_TARGET_FREE;
         t->dropped[t->n_dropped++] = tg->id;
-      } else {
-        t->started[t->n_started++] = i;
       }
       continue;
     }
@@ -612,10 +610,13 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
   return process_frame (t, colour, gray, err);
 }
 
-/* keypoint_recovery: the targets started this frame take their keypoint
- * models, and the lost ones are sought by theirs (ct-recover.h), each in
- * its own window. Runs after the parallel steps, in slot order, as it
- * reads every target. */
+/* keypoint_recovery (ct-recover.h). A target takes its keypoint model on
+ * its first frame as a listed track: a detection's tentative track only
+ * once confirmed, as most are never confirmed. One lost target is then
+ * sought a frame, in turn from the slot after the last one sought: ORB
+ * costs about as much as the KLT pass over the window, so that the search
+ * costs one window a frame however many targets are lost. Runs after the
+ * parallel steps, as it reads every target. */
 static ct_status
 recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
     ct_error *err)
@@ -623,15 +624,19 @@ recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
   const ct_keypoint *kps;
   int n;
   ct_status st;
-  for (int k = 0; k < t->n_started; k++) {
-    ct_target *tg = &t->targets[t->started[k]];
+  for (int i = 0; i < t->p.max_targets; i++) {
+    ct_target *tg = &t->targets[i];
+    if (tg->phase != CT_TARGET_ACTIVE || tg->tentative || tg->keys.built)
+      continue;
     st = ct_orb_detect (t->orb, gray, ct_keymodel_window (tg->box), &kps,
         &n, err);
     if (st != CT_OK)
       return st;
     ct_keymodel_build (&tg->keys, kps, n, tg->box);
   }
-  for (int i = 0; i < t->p.max_targets; i++) {
+  int nt = t->p.max_targets;
+  for (int k = 0; k < nt; k++) {
+    int i = (t->search_from + k) % nt;
     ct_target *tg = &t->targets[i];
     if (tg->phase != CT_TARGET_ACTIVE || tg->state != CT_TRACK_LOST
         || tg->keys.n_fg < 2)
@@ -640,8 +645,9 @@ recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
     if (st != CT_OK)
       return st;
     ct_step_ctx *ctx = context_for (t, i, &t->workers[0], true);
-    ct_target_recover (tg, obs, ctx, kps, n, &t->recover, t->targets,
-        t->p.max_targets);
+    ct_target_recover (tg, obs, ctx, kps, n, &t->recover, t->targets, nt);
+    t->search_from = (i + 1) % nt;
+    break;
   }
   return CT_OK;
 }
