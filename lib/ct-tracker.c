@@ -613,10 +613,10 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
 /* keypoint_recovery (ct-recover.h). A target takes its keypoint model on
  * its first frame as a listed track: a detection's tentative track only
  * once confirmed, as most are never confirmed. One lost target is then
- * sought a frame, in turn from the slot after the last one sought: ORB
- * costs about as much as the KLT pass over the window, so that the search
- * costs one window a frame however many targets are lost. Runs after the
- * parallel steps, as it reads every target. */
+ * sought a frame, in turn from the slot after the last one sought: ORB is
+ * dear (about 9 ms over a whole 768x576 frame, more than the KLT pass), so
+ * the search costs one window a frame however many targets are lost. Runs
+ * after the parallel steps, as it reads every target. */
 static ct_status
 recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
     ct_error *err)

@@ -95,14 +95,14 @@ typedef struct {
    * seeds 1 raises the mean success AUC by 0.013, all of it deer's (+0.16),
    * while six sequences lose up to 0.024 (docs/parameters.md). */
   int camera_motion;
-  /* Not in the paper. 1, the default: every frame a target is lost, it is
-   * sought by the ORB keypoints of its first box, matched and voted for as
+  /* Not in the paper. 1, the default: a lost target is sought by the ORB
+   * keypoints of its first box as a listed track, matched and voted for as
    * in CMT (Nebehay and Pflugfelder, CVPR 2015), within its larger side per
    * frame lost of where it was last tracked; a consensus whose box also
    * matches the colour model by colour_hold moves it there and places its
-   * corners again. 0: a lost target coasts. Over eight seeds 1 lifts deer
-   * from 0.366 to 0.504 and changes no other sequence (docs/parameters.md).
-   */
+   * corners again. One lost target is sought a frame, in turn. 0: a lost
+   * target coasts. Over eight seeds 1 lifts deer from 0.366 to 0.504 and
+   * changes no other sequence (docs/parameters.md). */
   int keypoint_recovery;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
