@@ -220,9 +220,9 @@ ct_recover_window (const ct_target *tg)
 {
   /* The centres within reach, and the box around each. */
   const ct_box *seen = &tg->seen_box;
-  float r = reach (tg), cx = seen->x + seen->w / 2, cy = seen->y + seen->h / 2;
-  float hw = tg->box.w / 2 + r, hh = tg->box.h / 2 + r;
-  ct_box w = { cx - hw, cy - hh, 2 * hw, 2 * hh };
+  float r = reach (tg), hw = tg->box.w / 2 + r, hh = tg->box.h / 2 + r;
+  ct_box w = { seen->x + seen->w / 2 - hw, seen->y + seen->h / 2 - hh,
+    2 * hw, 2 * hh };
   return w;
 }
 
