@@ -113,8 +113,8 @@ ct_box_visible_fraction (ct_box b, int width, int height)
 bool
 ct_box_centre_inside (ct_box b, int width, int height)
 {
-  float cx = b.x + b.w / 2, cy = b.y + b.h / 2;
-  return !(cx < 0 || cy < 0 || cx >= width || cy >= height);
+  ct_pt c = ct_box_centre (b);
+  return !(c.x < 0 || c.y < 0 || c.x >= width || c.y >= height);
 }
 
 /* The k-th smallest of v[0..n), by Hoare's selection (Wirth's form): every

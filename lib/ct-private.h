@@ -20,6 +20,13 @@ typedef struct {
 
 /* ---- box helpers (ct-box.c), beside the public ones of ct-box.h ---- */
 
+static inline ct_pt
+ct_box_centre (ct_box b)
+{
+  ct_pt c = { b.x + b.w / 2, b.y + b.h / 2 };
+  return c;
+}
+
 bool ct_box_contains (const ct_box *b, float x, float y);
 
 /* b with margin px added on every side. */

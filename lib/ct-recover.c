@@ -63,13 +63,13 @@ ct_keymodel_build (ct_keymodel *m, const ct_keypoint *kps, int n, ct_box box)
 {
   if (n > CT_RECOVER_KEYPOINTS)
     n = CT_RECOVER_KEYPOINTS;
-  float cx = box.x + box.w / 2, cy = box.y + box.h / 2;
+  ct_pt c = ct_box_centre (box);
   int fg = 0;
   for (int j = 0; j < n; j++)
     if (ct_box_contains (&box, kps[j].x, kps[j].y)) {
       m->kps[fg] = kps[j];
-      m->ox[fg] = kps[j].x - cx;
-      m->oy[fg++] = kps[j].y - cy;
+      m->ox[fg] = kps[j].x - c.x;
+      m->oy[fg++] = kps[j].y - c.y;
     }
   int k = fg;
   for (int j = 0; j < n; j++)
@@ -219,10 +219,9 @@ ct_box
 ct_recover_window (const ct_target *tg)
 {
   /* The centres within reach, and the box around each. */
-  const ct_box *seen = &tg->seen_box;
+  ct_pt c = ct_box_centre (tg->seen_box);
   float r = reach (tg), hw = tg->box.w / 2 + r, hh = tg->box.h / 2 + r;
-  ct_box w = { seen->x + seen->w / 2 - hw, seen->y + seen->h / 2 - hh,
-    2 * hw, 2 * hh };
+  ct_box w = { c.x - hw, c.y - hh, 2 * hw, 2 * hh };
   return w;
 }
 
@@ -235,9 +234,8 @@ ct_target_recover (ct_target *tg, const ct_observation *obs,
   int votes;
   if (!ct_keymodel_locate (&tg->keys, kps, n, s, &cx, &cy, &votes))
     return false;
-  const ct_box *seen = &tg->seen_box;
-  if (hypotf (cx - (seen->x + seen->w / 2), cy - (seen->y + seen->h / 2))
-      > reach (tg))
+  ct_pt seen = ct_box_centre (tg->seen_box);
+  if (hypotf (cx - seen.x, cy - seen.y) > reach (tg))
     return false;
   ct_box b = { cx - tg->box.w / 2, cy - tg->box.h / 2, tg->box.w,
     tg->box.h };

@@ -77,11 +77,10 @@ double
 ct_reid_score (const ct_target *fresh, const float *model, ct_box box,
     float vx, float vy, int gap)
 {
-  float px = box.x + box.w / 2 + vx * gap, py = box.y + box.h / 2 + vy * gap;
-  float fx = fresh->box.x + fresh->box.w / 2;
-  float fy = fresh->box.y + fresh->box.h / 2;
+  ct_pt c = ct_box_centre (box), f = ct_box_centre (fresh->box);
+  float px = c.x + vx * gap, py = c.y + vy * gap;
   float reach = hypotf (box.w, box.h) + hypotf (vx, vy) * gap;
-  if (hypotf (fx - px, fy - py) > reach)
+  if (hypotf (f.x - px, f.y - py) > reach)
     return -1.0;
   return ct_bhattacharyya (fresh->model, model);
 }
@@ -116,10 +115,8 @@ ct_remember_seen (ct_target *targets, int n_slots)
       /* The published box's own motion, which a detection's correction
        * moves too, halved each frame to damp the detector's noise. */
       float k = 1.0f / (float) (tg->unseen + 1);
-      float dx = (tg->box.x + tg->box.w / 2)
-          - (tg->seen_box.x + tg->seen_box.w / 2);
-      float dy = (tg->box.y + tg->box.h / 2)
-          - (tg->seen_box.y + tg->seen_box.h / 2);
+      ct_pt now = ct_box_centre (tg->box), seen = ct_box_centre (tg->seen_box);
+      float dx = now.x - seen.x, dy = now.y - seen.y;
       tg->seen_vx = 0.5f * tg->seen_vx + 0.5f * k * dx;
       tg->seen_vy = 0.5f * tg->seen_vy + 0.5f * k * dy;
       tg->seen_box = tg->box;

@@ -13,7 +13,7 @@
 
 #include "ct-error-private.h"
 
-/* OpenCV's edge threshold and patch size, px. */
+/* ORB's edge threshold and patch size, px (OpenCV's default for both). */
 #define EDGE 31
 
 /* Frames wider than this are searched at half their size: ORB costs
@@ -40,9 +40,11 @@ ct_orb_new (int max_keypoints, ct_orb **out, ct_error *err)
         "orb: max_keypoints %d not in 1..100000", max_keypoints);
   try {
     ct_orb *o = new ct_orb ();
-    /* OpenCV's defaults otherwise: 8 levels of 1.2, FAST corners ranked by
+    /* OpenCV's defaults, the patch's reach given as EDGE because the
+     * windows are grown by it: 8 levels of 1.2, FAST corners ranked by
      * their Harris score. */
-    o->orb = cv::ORB::create (max_keypoints);
+    o->orb = cv::ORB::create (max_keypoints, 1.2f, 8, EDGE, 0, 2,
+        cv::ORB::HARRIS_SCORE, EDGE);
     o->cv_kps.reserve ((size_t) max_keypoints);
     o->kps.reserve ((size_t) max_keypoints);
     *out = o;
