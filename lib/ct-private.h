@@ -369,10 +369,11 @@ typedef struct {
 bool ct_target_alloc (ct_target *tg, const ct_params *p);
 void ct_target_release (ct_target *tg);
 
-/* Places the corners in box by its zones (sec. 4.3), on this frame's
- * features, with the Gaussian prior around them, and takes their colour
- * references; returns how many found a feature. */
-int ct_target_place_corners (ct_target *tg, const ct_observation *obs,
+/* Starts tg tracking at box, still: its corners placed by the box's zones
+ * (sec. 4.3) on this frame's features, with the Gaussian prior around them
+ * and their colour references; its confidence the share that found a
+ * feature. The first frame and a recovery both start so. */
+void ct_target_start_at (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box box);
 
 /* Places the corners of a pending target (sec. 4.3) on this frame. */

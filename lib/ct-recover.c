@@ -257,12 +257,7 @@ ct_target_recover (ct_target *tg, const ct_observation *obs,
   double rho = ct_box_similarity (obs->map, b, tg->model, ctx->box_scratch);
   if (!(rho >= ctx->p->colour_hold))
     return false;
-  int anchored = ct_target_place_corners (tg, obs, ctx, b);
-  tg->box = b;
-  tg->box_vx = tg->box_vy = 0.0f;
-  tg->confidence = (float) anchored / ctx->p->n_corners;
+  ct_target_start_at (tg, obs, ctx, b);
   tg->box_rho = rho;
-  tg->state = CT_TRACK_TRACKING;
-  tg->lost_streak = 0;
   return true;
 }

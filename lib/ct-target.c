@@ -107,8 +107,8 @@ gather_start_features (const ct_target *tg, const ct_observation *obs,
   return count;
 }
 
-int
-ct_target_place_corners (ct_target *tg, const ct_observation *obs,
+void
+ct_target_start_at (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box box)
 {
   const ct_params *p = ctx->p;
@@ -147,27 +147,24 @@ ct_target_place_corners (ct_target *tg, const ct_observation *obs,
   ct_fill_bins_around (obs, tg->est, (size_t) n, h);
   update_reference (tg, obs, n, h);
   ct_target_publish_corners (tg, n);
-  return anchored;
+
+  tg->box = box;
+  tg->box_vx = tg->box_vy = 0.0f;
+  tg->confidence = (float) anchored / n;
+  tg->state = CT_TRACK_TRACKING;
+  tg->lost_streak = 0;
 }
 
 void
 ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
 {
-  const ct_params *p = ctx->p;
-  int n = p->n_corners;
   ct_box box = ct_box_clip (tg->box, obs->width, obs->height);
-  int anchored = ct_target_place_corners (tg, obs, ctx, box);
+  ct_target_start_at (tg, obs, ctx, box);
 
-  tg->box = box;
-  tg->box_vx = tg->box_vy = 0.0f;
-  float m = (float) p->region_margin;
+  float m = (float) ctx->p->region_margin;
   ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (box, m));
   ct_box_model (obs->map, box, m, tg->model, ctx->box_scratch);
   tg->box_rho = -1.0;
-
-  tg->confidence = (float) anchored / n;
-  tg->state = CT_TRACK_TRACKING;
-  tg->lost_streak = 0;
   tg->phase = CT_TARGET_ACTIVE;
 }
 
