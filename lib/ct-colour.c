@@ -12,33 +12,34 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
     ct_hist_scratch *scratch)
 {
   int y0 = (int) ceilf (cy - h), y1 = (int) floorf (cy + h);
+  int x0 = (int) ceilf (cx - h), x1 = (int) floorf (cx + h);
   if (y0 < 0) y0 = 0;
   if (y1 > map->height - 1) y1 = map->height - 1;
+  if (x0 < 0) x0 = 0;
+  if (x1 > map->width - 1) x1 = map->width - 1;
   float h2 = h * h, inv_h2 = 1.0f / h2, total = 0.0f;
+  int n_touched = scratch != NULL ? scratch->n_touched : 0;
   for (int y = y0; y <= y1; y++) {
     float dy2 = (y - cy) * (y - cy);
-    if (dy2 >= h2)
-      continue;
-    /* The row's chord of the disc: the profile is positive only there. */
-    float half = sqrtf (h2 - dy2);
-    int x0 = (int) ceilf (cx - half), x1 = (int) floorf (cx + half);
-    if (x0 < 0) x0 = 0;
-    if (x1 > map->width - 1) x1 = map->width - 1;
     const uint16_t *row = map->bins + (size_t) y * map->width;
+    /* Every row spans the disc's square, its corners weighed 0 and listed
+     * nowhere: a row of one length is a loop the branch predictor learns,
+     * where the disc's chord changed length every row, and adding 0
+     * changes no sum. The tracks of every sequence are the same bits. */
     for (int x = x0; x <= x1; x++) {
       float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
-      if (k <= 0.0f)
-        continue;
       uint16_t u = row[x];
       if (scratch != NULL) {
         /* Without a branch: the first touch of a bin is unpredictable. */
-        scratch->touched[scratch->n_touched] = u;
-        scratch->n_touched += dense[u] == 0.0f;
+        scratch->touched[n_touched] = u;
+        n_touched += (dense[u] == 0.0f) & (k > 0.0f);
       }
       dense[u] += k;
       total += k;
     }
   }
+  if (scratch != NULL)
+    scratch->n_touched = n_touched;
   return total;
 }
 

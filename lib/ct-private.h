@@ -6,6 +6,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#ifdef __SSE__
+#include <xmmintrin.h>
+#endif
 
 #include "ct-box.h"
 #include "ct-klt.h"
@@ -115,11 +118,20 @@ typedef struct {
   int n_touched;
 } ct_hist_scratch;
 
-/* The Epanechnikov profile k(r^2) = 1 - r^2 for r^2 < 1, else 0. */
+/* The Epanechnikov profile k(r^2) = 1 - r^2 for r^2 < 1, else 0 (and for
+ * a NaN): 1 - r^2 is positive exactly when r^2 < 1. As a maximum it is one
+ * instruction, where the comparison compiled to a branch that a patch's
+ * corners mispredict; SSE's maximum returns its second operand, 0, on a
+ * NaN as the comparison does, so the values are the same bits. */
 static inline float
 ct_epanechnikov (float r2)
 {
-  return r2 < 1.0f ? 1.0f - r2 : 0.0f;
+  float k = 1.0f - r2;
+#ifdef __SSE__
+  return _mm_cvtss_f32 (_mm_max_ss (_mm_set_ss (k), _mm_setzero_ps ()));
+#else
+  return k > 0.0f ? k : 0.0f;
+#endif
 }
 
 /* Eq. 3: the kernel-weighted, normalised histogram of the patch of radius h
