@@ -25,7 +25,7 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
     /* Every row spans the disc's square, its corners weighed 0 and listed
      * nowhere: a row of one length is a loop the branch predictor learns,
      * where the disc's chord changed length every row, and adding 0
-     * changes no sum. The tracks of every sequence are the same bits. */
+     * changes no sum. */
     for (int x = x0; x <= x1; x++) {
       float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
       uint16_t u = row[x];

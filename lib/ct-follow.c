@@ -31,7 +31,8 @@ ct_box_follow (ct_box box, const ct_pt *prev, const ct_pt *cur,
   /* Scaling about the box centre c, a corner at p moves to
    * c + t + scale (p - c): each corner implies a translation t; the median
    * of those is the centre's motion. */
-  float cx = box.x + box.w / 2, cy = box.y + box.h / 2;
+  ct_pt c = ct_box_centre (box);
+  float cx = c.x, cy = c.y;
   for (int i = 0; i < n; i++) {
     if (any && !use[i])
       continue;
@@ -56,8 +57,9 @@ ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera)
   if (followed >= CT_BOX_MIN_FOLLOWED) {
     ct_box b = ct_box_follow (tg->box, tg->prev, tg->est, tg->followed, n,
         (float) p->scale_gain);
-    tg->box_vx = (b.x + b.w / 2) - (tg->box.x + tg->box.w / 2) - camera.x;
-    tg->box_vy = (b.y + b.h / 2) - (tg->box.y + tg->box.h / 2) - camera.y;
+    ct_pt to = ct_box_centre (b), from = ct_box_centre (tg->box);
+    tg->box_vx = to.x - from.x - camera.x;
+    tg->box_vy = to.y - from.y - camera.y;
     tg->box = b;
   } else {
     tg->box.x += tg->box_vx + camera.x;

@@ -29,8 +29,7 @@ split (const ct_pt *pts, int *index, int count, ct_box box, int n,
       out[0] = pts[pick];
       out_index[0] = pick;
     } else {
-      out[0].x = box.x + box.w / 2;
-      out[0].y = box.y + box.h / 2;
+      out[0] = ct_box_centre (box);
       out_index[0] = -1;
     }
     return;

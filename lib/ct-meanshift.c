@@ -20,8 +20,9 @@ static ellipse
 ellipse_of (const ct_binmap *map, ct_box b)
 {
   ellipse e;
-  e.cx = b.x + b.w / 2;
-  e.cy = b.y + b.h / 2;
+  ct_pt c = ct_box_centre (b);
+  e.cx = c.x;
+  e.cy = c.y;
   e.ax = b.w / 2;
   e.ay = b.h / 2;
   e.x0 = (int) fmaxf (ceilf (e.cx - e.ax), 0.0f);
