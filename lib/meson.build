@@ -66,6 +66,7 @@ ct_sources = files(
   'ct-tracker.c',
   'klt/ct-klt.cpp',
   'detect/ct-detect.cpp',
+  'detect/ct-groups.cpp',
   'keypoints/ct-orb.cpp',
 )
 

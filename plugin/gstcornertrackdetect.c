@@ -23,7 +23,9 @@
  * those it marks as shadow are dropped, the mask is opened (speckle) and
  * closed (the parts of one walker), and its connected components are kept when their area lies
  * between #GstCornerTrackDetect:min-area and #GstCornerTrackDetect:max-area
- * and they fill at least #GstCornerTrackDetect:min-fill of their box. The
+ * and they fill at least #GstCornerTrackDetect:min-fill of their box. A
+ * component that holds objects side by side is cut between them
+ * (#GstCornerTrackDetect:split-valley). The
  * model learns for about #GstCornerTrackDetect:history frames before an
  * object that stops becomes background. A moving camera moves the whole
  * background: use `cornertrack auto-init` there instead.
@@ -72,6 +74,7 @@ enum
   PROP_MAX_AREA,
   PROP_MIN_FILL,
   PROP_DOWNSCALE,
+  PROP_SPLIT_VALLEY,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
 };
@@ -238,6 +241,9 @@ gst_corner_track_detect_set_property (GObject * object, guint prop_id,
     case PROP_DOWNSCALE:
       p->downscale = g_value_get_int (value);
       break;
+    case PROP_SPLIT_VALLEY:
+      p->split_valley = g_value_get_double (value);
+      break;
     case PROP_ROI_TYPE:
     {
       const gchar *type = g_value_get_string (value);
@@ -292,6 +298,9 @@ gst_corner_track_detect_get_property (GObject * object, guint prop_id,
       break;
     case PROP_DOWNSCALE:
       g_value_set_int (value, p->downscale);
+      break;
+    case PROP_SPLIT_VALLEY:
+      g_value_set_double (value, p->split_valley);
       break;
     case PROP_ROI_TYPE:
       g_value_set_string (value, g_quark_to_string (self->roi_type));
@@ -417,6 +426,20 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
       g_param_spec_int ("downscale", "Downscale",
           "Times the frame is reduced on each axis for the model", 1, 8,
           def.downscale, DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:split-valley:
+   *
+   * People who walk side by side make one blob. Its column profile (the
+   * foreground pixels of each column) has a peak per person; the blob is
+   * cut at the deepest column where the profile falls below this share of
+   * the lower peak beside it, and each piece again (W4, Haritaoglu et al.
+   * 2000). 0 keeps every blob whole; a car's profile has no valley to cut.
+   */
+  g_object_class_install_property (gobject_class, PROP_SPLIT_VALLEY,
+      g_param_spec_double ("split-valley", "Split valley",
+          "Share of the lower peak below which a blob's column profile is cut "
+          "between objects side by side; 0: never", 0.0, 1.0,
+          def.split_valley, DETECT_FLAGS));
   /**
    * GstCornerTrackDetect:roi-type:
    *

@@ -20,8 +20,39 @@ import numpy as np
 
 import ctpeers
 
-MIN_AREA, MIN_FILL = 100, 0.2  # cornertrackdetect's min-area and min-fill
+# cornertrackdetect's min-area, min-fill and split-valley
+MIN_AREA, MIN_FILL, SPLIT_VALLEY = 100, 0.2, 0.6
+MIN_PIECE = 3  # lib/detect/ct-groups.cpp's narrowest piece
 HOG_MARGIN = 16 / 64, 16 / 128  # of the window, each side (Dalal-Triggs)
+
+
+def split_blob(blob, x, y):
+    """cornertrackdetect's cut between objects side by side
+    (lib/detect/ct-groups.cpp): blob is the component's mask in its box at
+    (x, y); the boxes of its pieces, x0, y0, x1, y1."""
+    counts = blob.sum(0).astype(float)
+    ranges, boxes = [(0, blob.shape[1])], []
+    while ranges:
+        a, b = ranges.pop()
+        cut = None
+        if b - a >= 2 * MIN_PIECE + 1:
+            k = max(1, int(round((b - a) / 8))) | 1
+            smooth = np.convolve(counts[a:b], np.ones(k), "same") / k
+            best = SPLIT_VALLEY
+            for c in range(MIN_PIECE, b - a - MIN_PIECE):
+                peak = min(smooth[:c].max(), smooth[c:].max())
+                if peak > 0 and smooth[c] / peak < SPLIT_VALLEY \
+                        and smooth[c] / peak < best:
+                    best, cut = smooth[c] / peak, a + c
+        if cut is not None:
+            ranges += [(cut, b), (a, cut)]
+            continue
+        cols = np.nonzero(counts[a:b])[0]
+        rows = np.nonzero(blob[:, a:b].any(1))[0]
+        if counts[a:b].sum() >= MIN_AREA:
+            boxes.append((x + a + cols[0], y + rows[0], x + a + cols[-1] + 1,
+                          y + rows[-1] + 1))
+    return boxes
 
 
 class Mog2:
@@ -35,11 +66,11 @@ class Mog2:
         mask = np.where(mask == 255, 255, 0).astype(np.uint8)
         mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, self.open)
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, self.close)
-        n, _, stats, _ = cv2.connectedComponentsWithStats(mask, 8)
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, 8)
         boxes = []
-        for x, y, w, h, area in stats[1:n]:
+        for i, (x, y, w, h, area) in enumerate(stats[1:n], 1):
             if area >= MIN_AREA and area >= MIN_FILL * w * h:
-                boxes.append((x, y, x + w, y + h))
+                boxes += split_blob(labels[y:y + h, x:x + w] == i, x, y)
         return np.array(boxes, float).reshape(-1, 4), np.ones(len(boxes))
 
 

@@ -1,7 +1,9 @@
 """The accuracy guard: cornertrack on every real sequence of ../shared/data,
 the mean over seeds 1-3, must not fall below the figures it measured when the
 guards were set, less a margin: the mean, since one seed alone moves a
-sequence by up to 0.4 (docs/evaluation.md). A guard against regressions, not
+sequence by up to 0.4 (docs/evaluation.md). Each multi-target sequence is
+guarded twice: started from its ground truth, and with no initial boxes,
+cornertrackdetect starting the tracks. A guard against regressions, not
 a target. A sequence found there without a guard fails, so that none goes
 unwatched. Exit 77 (skipped) when ../shared/data is absent.
 
@@ -29,12 +31,20 @@ MIN_MOT = {
     "pets09_s2l1": {"mota": 0.130, "idf1": 0.441},
     "mot15_adl_rundle6_part": {"mota": -0.367, "idf1": 0.299},
 }
+# The protocol "no initial boxes", cornertrackdetect starting the tracks
+# (cornertrack-eval --detect), set the same way on 2026-12-15 with the split
+# of blobs side by side (PETS MOTA 0.445, 0.441, 0.452).
+MIN_MOT_DETECT = {
+    "pets09_s2l1": {"mota": 0.346, "idf1": 0.488},
+    "mot15_adl_rundle6_part": {"mota": -1.281, "idf1": 0.089},
+}
 SEEDS = (1, 2, 3)
 
 
 def main(argv):
     import ctscore
     import score_seeds
+    import track_all
     if not os.path.isdir(ctscore.DATA):
         print(f"accuracy: no {ctscore.DATA}: skipped")
         return 77
@@ -59,6 +69,19 @@ def main(argv):
             continue
         for k in ("mota", "idf1"):
             check(name, k, figs[k], MIN_MOT.get(name, {}).get(k))
+    for name, (folder, frames, last) in ctscore.MULTI.items():
+        base = os.path.join(ctscore.DATA, folder)
+        figs = {}
+        for seed in SEEDS:
+            tracks = os.path.join(out, f"seed{seed}", f"{name}-detect.txt")
+            track_all.run(os.path.join(base, frames), None, tracks, last,
+                          [f"seed={seed}"], binary, plugins, ("--detect",))
+            m = ctscore.mot_figures(os.path.join(base, "gt.txt"), tracks, last)
+            for k in ("mota", "idf1"):
+                figs.setdefault(k, []).append(m[k])
+        for k in ("mota", "idf1"):
+            check(name, f"{k} with --detect", figs[k],
+                  MIN_MOT_DETECT.get(name, {}).get(k))
     if failures:
         print("accuracy: below the guard: " + ", ".join(failures))
         return 1

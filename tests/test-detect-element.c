@@ -209,7 +209,7 @@ GST_START_TEST (test_properties)
     {"var-threshold", 20000}, {"learning-rate", 1.5},
     {"learning-rate", -2}, {"min-area", 0}, {"max-area", 0},
     {"min-fill", -0.5}, {"min-fill", 1.5}, {"downscale", 0},
-    {"downscale", 9},
+    {"downscale", 9}, {"split-valley", -0.1}, {"split-valley", 1.5},
   };
   for (guint i = 0; i < G_N_ELEMENTS (bad); i++) {
     GParamSpec *ps = g_object_class_find_property (k, bad[i].name);

@@ -23,15 +23,32 @@ render (int x, int y, int size)
     }
 }
 
+/* A flat rectangle over what render drew. */
+static void
+paint (int x, int y, int w, int h)
+{
+  for (int v = y; v < y + h; v++)
+    memset (img + v * W + x, 235, (size_t) w);
+}
+
+static ct_detector *
+detector_with (int downscale, double split_valley)
+{
+  ct_detect_params p;
+  ct_detect_params_init (&p);
+  p.downscale = downscale;
+  p.split_valley = split_valley;
+  ct_detector *d = NULL;
+  ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
+  return d;
+}
+
 static ct_detector *
 detector_scaled (int downscale)
 {
   ct_detect_params p;
   ct_detect_params_init (&p);
-  p.downscale = downscale;
-  ct_detector *d = NULL;
-  ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
-  return d;
+  return detector_with (downscale, p.split_valley);
 }
 
 static ct_detector *
@@ -118,6 +135,57 @@ START_TEST (test_small_and_thin_objects_are_dropped)
 }
 END_TEST
 
+/* Two walkers side by side, 24x60 each, their feet joined by a 12 px bar
+ * 4 px high: one blob, whose column profile is 60 over each body and 4
+ * between them; and a car, 70x30, whose profile is flat. */
+static int
+side_by_side (ct_detector *d)
+{
+  for (int f = 0; f < 60; f++) {
+    render (0, 0, 0);
+    process (d);
+  }
+  render (0, 0, 0);
+  paint (60, 50, 24, 60);
+  paint (84, 106, 12, 4);
+  paint (96, 50, 24, 60);
+  paint (200, 150, 70, 30);
+  return process (d);
+}
+
+START_TEST (test_side_by_side_are_split)
+{
+  ct_detector *d = detector ();
+  ck_assert_int_eq (side_by_side (d), 3);
+  int n;
+  const ct_detection *o = ct_detector_objects (d, &n);
+  ct_box car = { 200, 150, 70, 30 }, left = { 60, 50, 24, 60 },
+      right = { 96, 50, 24, 60 };
+  /* Largest first: the car (2100 px), then the two walkers, each with
+   * half of the bar. */
+  ck_assert_float_ge (ct_box_iou (o[0].box, car), 0.9f);
+  ct_box a = o[1].box, b = o[2].box;
+  if (a.x > b.x) {
+    ct_box t = a;
+    a = b;
+    b = t;
+  }
+  ck_assert_float_ge (ct_box_iou (a, left), 0.75f);
+  ck_assert_float_ge (ct_box_iou (b, right), 0.75f);
+  ck_assert_int_ge (o[1].area, 24 * 60);
+  ck_assert_int_le (o[1].area + o[2].area, 2 * 24 * 60 + 12 * 4 + 200);
+  ct_detector_free (d);
+
+  /* split_valley 0 keeps the blob whole. */
+  d = detector_with (1, 0.0);
+  ck_assert_int_eq (side_by_side (d), 2);
+  o = ct_detector_objects (d, &n);
+  ct_box both = { 60, 50, 60, 60 };
+  ck_assert_float_ge (ct_box_iou (o[0].box, both), 0.9f);
+  ct_detector_free (d);
+}
+END_TEST
+
 START_TEST (test_bad_params_and_input)
 {
   ct_detect_params p;
@@ -141,6 +209,11 @@ START_TEST (test_bad_params_and_input)
   bad.downscale = 0;
   ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
   bad.downscale = 9;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad = p;
+  bad.split_valley = -0.1;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad.split_valley = 1.5;
   ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
   ck_assert_ptr_null (d);
   ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
@@ -174,6 +247,7 @@ detect_suite (void)
   tcase_add_loop_test (tc, test_moving_square_is_found, 1, 4);
   tcase_add_test (tc, test_static_scene_has_no_objects);
   tcase_add_test (tc, test_small_and_thin_objects_are_dropped);
+  tcase_add_test (tc, test_side_by_side_are_split);
   tcase_add_test (tc, test_bad_params_and_input);
   suite_add_tcase (s, tc);
   return s;

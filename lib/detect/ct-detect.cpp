@@ -13,6 +13,7 @@
 #include <opencv2/video/background_segm.hpp>
 
 #include "ct-error-private.h"
+#include "ct-groups.h"
 #include "ct-tracker.h"
 
 struct ct_detector {
@@ -22,6 +23,8 @@ struct ct_detector {
   cv::Mat rgb, small, mask, labels, stats, centroids, open_kernel,
       close_kernel;
   std::vector<ct_detection> objects;
+  std::vector<ct_blob_part> parts;
+  ct_groups_scratch groups;
 };
 
 extern "C" void
@@ -35,6 +38,7 @@ ct_detect_params_init (ct_detect_params *p)
   p->max_area = 1 << 30;
   p->min_fill = 0.2;
   p->downscale = 1;
+  p->split_valley = 0.6;
 }
 
 extern "C" ct_status
@@ -67,6 +71,9 @@ ct_detect_params_validate (const ct_detect_params *p, ct_error *err)
   if (p->downscale < 1 || p->downscale > 8)
     return ct_error_set (err, CT_ERR_INVALID,
         "detect: downscale %d not in 1..8", p->downscale);
+  if (!(p->split_valley >= 0.0 && p->split_valley <= 1.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: split_valley %g not in [0, 1]", p->split_valley);
   return CT_OK;
 }
 
@@ -155,8 +162,27 @@ ct_detector_reset (ct_detector *d)
   d->objects.clear ();
 }
 
+/* One object in the frame's pixels, clipped to it, when it is large
+ * enough. */
+static void
+add_object (ct_detector *d, const cv::Rect &r, int cells)
+{
+  const ct_detect_params &p = d->params;
+  double area = (double) cells * d->scale * d->scale;
+  if (area < p.min_area || area > p.max_area)
+    return;
+  float s = (float) d->scale, fw = (float) d->width, fh = (float) d->height;
+  ct_detection o;
+  o.box.x = s * (float) r.x;
+  o.box.y = s * (float) r.y;
+  o.box.w = std::min (s * (float) r.width, fw - o.box.x);
+  o.box.h = std::min (s * (float) r.height, fh - o.box.y);
+  o.area = (int) std::min (area, (double) (1 << 30));
+  d->objects.push_back (o);
+}
+
 /* The mask's connected components that pass the size and fill filters,
- * largest first. */
+ * each split where it holds objects side by side, largest first. */
 static void
 collect (ct_detector *d)
 {
@@ -164,23 +190,24 @@ collect (ct_detector *d)
   int n = cv::connectedComponentsWithStats (d->mask, d->labels, d->stats,
       d->centroids, 8, CV_32S);
   d->objects.clear ();
-  /* Back in the frame's pixels, clipped to it. */
-  float s = (float) d->scale, fw = (float) d->width, fh = (float) d->height;
   for (int i = 1; i < n; i++) {
     int cells = d->stats.at<int> (i, cv::CC_STAT_AREA);
-    int w = d->stats.at<int> (i, cv::CC_STAT_WIDTH);
-    int h = d->stats.at<int> (i, cv::CC_STAT_HEIGHT);
+    cv::Rect r (d->stats.at<int> (i, cv::CC_STAT_LEFT),
+        d->stats.at<int> (i, cv::CC_STAT_TOP),
+        d->stats.at<int> (i, cv::CC_STAT_WIDTH),
+        d->stats.at<int> (i, cv::CC_STAT_HEIGHT));
     double area = (double) cells * d->scale * d->scale;
     if (area < p.min_area || area > p.max_area
-        || cells < p.min_fill * (double) w * h)
+        || cells < p.min_fill * (double) r.area ())
       continue;
-    ct_detection o;
-    o.box.x = s * (float) d->stats.at<int> (i, cv::CC_STAT_LEFT);
-    o.box.y = s * (float) d->stats.at<int> (i, cv::CC_STAT_TOP);
-    o.box.w = std::min (s * (float) w, fw - o.box.x);
-    o.box.h = std::min (s * (float) h, fh - o.box.y);
-    o.area = (int) std::min (area, (double) (1 << 30));
-    d->objects.push_back (o);
+    if (p.split_valley <= 0.0) {
+      add_object (d, r, cells);
+      continue;
+    }
+    d->parts.clear ();
+    ct_split_blob (d->labels, i, r, p.split_valley, d->groups, d->parts);
+    for (const ct_blob_part &part : d->parts)
+      add_object (d, part.box, part.cells);
   }
   std::stable_sort (d->objects.begin (), d->objects.end (),
       [] (const ct_detection &a, const ct_detection &b) {

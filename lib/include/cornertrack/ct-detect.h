@@ -2,7 +2,8 @@
  *
  * Background subtraction by OpenCV's Gaussian mixture (MOG2; Zivkovic,
  * ICPR 2004) on the frame's colour (its luma for GRAY8), shadows dropped, the mask opened and closed,
- * its connected components kept by size and fill. The second part of the
+ * its connected components kept by size and fill and split between objects
+ * side by side. The second part of the
  * library that sees OpenCV; this header is plain C.
  *
  * Threads: a detector is not thread-safe; calls on one must not overlap.
@@ -37,6 +38,11 @@ typedef struct {
                           * boxes and the closing's size stay in the
                           * frame's pixels. 1; 2 costs a quarter and tracks
                           * PETS a little worse (docs/evaluation.md) */
+  double split_valley;   /* a blob is split between objects side by side
+                          * where its column profile falls below this share
+                          * of the lower peak beside it, [0, 1], 0: never;
+                          * 0.6, chosen on ADL-Rundle-6 and scored on PETS
+                          * (docs/parameters.md) */
 } ct_detect_params;
 
 /* One detected object: its box and its foreground area, px. */
