@@ -30,7 +30,8 @@
  * object that stops becomes background. A moving camera moves the whole
  * background: use `cornertrack auto-init` there instead.
  *
- * Every buffer also carries a #GstCustomMeta named
+ * Every buffer it runs on (every one, or every
+ * #GstCornerTrackDetect:interval-th) also carries a #GstCustomMeta named
  * `GstCornerTrackDetectorMeta` (`roi-type`, `objects`), even when it found
  * nothing, so that `cornertrack detections` counts a frame without objects
  * as one where every track was missed, and not as one the detector skipped.
@@ -77,7 +78,10 @@ enum
   PROP_SPLIT_VALLEY,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
+  PROP_INTERVAL,
 };
+
+#define DEFAULT_INTERVAL 1
 
 struct _GstCornerTrackDetect
 {
@@ -87,10 +91,12 @@ struct _GstCornerTrackDetect
   ct_detect_params params;
   GQuark roi_type;      /* interned once, read every frame */
   gboolean post_messages;
+  guint interval;
 
   /* Streaming thread only. */
   ct_detector *detector;
   ct_format format;
+  guint64 n_buffers;    /* since start or the last flush */
 };
 
 static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
@@ -133,6 +139,7 @@ gst_corner_track_detect_start (GstBaseTransform * trans)
         ("%s", err.message));
     return FALSE;
   }
+  self->n_buffers = 0;
   return TRUE;
 }
 
@@ -150,8 +157,10 @@ gst_corner_track_detect_sink_event (GstBaseTransform * trans,
 {
   GstCornerTrackDetect *self = GST_CORNER_TRACK_DETECT (trans);
   /* After a seek the old background no longer fits the picture. */
-  if (GST_EVENT_TYPE (event) == GST_EVENT_FLUSH_STOP && self->detector)
+  if (GST_EVENT_TYPE (event) == GST_EVENT_FLUSH_STOP && self->detector) {
     ct_detector_reset (self->detector);
+    self->n_buffers = 0;
+  }
   return GST_BASE_TRANSFORM_CLASS (parent_class)->sink_event (trans, event);
 }
 
@@ -180,7 +189,13 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
   ct_detect_params p = self->params;
   GQuark type = self->roi_type;
   gboolean post = self->post_messages;
+  guint interval = self->interval;
   GST_OBJECT_UNLOCK (self);
+
+  /* A buffer it skips carries no meta at all, which cornertrack tracks by
+   * its corners alone. */
+  if (self->n_buffers++ % interval != 0)
+    return GST_FLOW_OK;
 
   ct_error err;
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
@@ -254,6 +269,9 @@ gst_corner_track_detect_set_property (GObject * object, guint prop_id,
     case PROP_POST_MESSAGES:
       self->post_messages = g_value_get_boolean (value);
       break;
+    case PROP_INTERVAL:
+      self->interval = g_value_get_uint (value);
+      break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -307,6 +325,9 @@ gst_corner_track_detect_get_property (GObject * object, guint prop_id,
       break;
     case PROP_POST_MESSAGES:
       g_value_set_boolean (value, self->post_messages);
+      break;
+    case PROP_INTERVAL:
+      g_value_set_uint (value, self->interval);
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -459,6 +480,19 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
       g_param_spec_boolean ("post-messages", "Post messages",
           "Post the boxes of every buffer as an element message", FALSE,
           DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:interval:
+   *
+   * Run on the first buffer and then on every n-th one only, for speed:
+   * the buffers between pass unchanged and carry no meta, and
+   * `cornertrack detections` follows its tracks through them by their
+   * corners. The model then learns only from the buffers it runs on, so
+   * #GstCornerTrackDetect:history counts those.
+   */
+  g_object_class_install_property (gobject_class, PROP_INTERVAL,
+      g_param_spec_uint ("interval", "Interval",
+          "Run on every n-th buffer only; the others pass without meta", 1,
+          1000, DEFAULT_INTERVAL, DETECT_FLAGS));
 
   gst_element_class_set_static_metadata (element_class,
       "Motion detector", "Filter/Analyzer/Video",
@@ -484,4 +518,5 @@ gst_corner_track_detect_init (GstCornerTrackDetect * self)
 {
   ct_detect_params_init (&self->params);
   self->roi_type = g_quark_from_static_string (DEFAULT_ROI_TYPE);
+  self->interval = DEFAULT_INTERVAL;
 }

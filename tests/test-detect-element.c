@@ -142,6 +142,28 @@ GST_START_TEST (test_messages)
 
 GST_END_TEST;
 
+GST_START_TEST (test_interval)
+{
+  /* interval=2: the first buffer and every second one after it carry the
+   * square's box and the detector's mark; those between carry neither. */
+  GstHarness *h = harness ("interval=2");
+  learn (h, 120);
+  for (int f = 0; f < 6; f++) {
+    GstBuffer *out;
+    GList *metas = push (h, frame (120 + f, 60 + 5 * f, 60, 40), "motion",
+        &out);
+    gboolean ran = f % 2 == 0;
+    fail_unless_equals_int (g_list_length (metas), ran ? 1 : 0);
+    fail_unless_equals_int (gst_buffer_get_custom_meta (out,
+            "GstCornerTrackDetectorMeta") != NULL, ran);
+    g_list_free (metas);
+    gst_buffer_unref (out);
+  }
+  gst_harness_teardown (h);
+}
+
+GST_END_TEST;
+
 /* The ids of the published tracks on buf (cornertrack's roi-type
  * "object"), in their order, -1 past the end. */
 static gint
@@ -210,6 +232,7 @@ GST_START_TEST (test_properties)
     {"learning-rate", -2}, {"min-area", 0}, {"max-area", 0},
     {"min-fill", -0.5}, {"min-fill", 1.5}, {"downscale", 0},
     {"downscale", 9}, {"split-valley", -0.1}, {"split-valley", 1.5},
+    {"interval", 0}, {"interval", 1001},
   };
   for (guint i = 0; i < G_N_ELEMENTS (bad); i++) {
     GParamSpec *ps = g_object_class_find_property (k, bad[i].name);
@@ -218,6 +241,8 @@ GST_START_TEST (test_properties)
     g_value_init (&v, ps->value_type);
     if (ps->value_type == G_TYPE_INT)
       g_value_set_int (&v, (gint) bad[i].bad);
+    else if (ps->value_type == G_TYPE_UINT)
+      g_value_set_uint (&v, (guint) bad[i].bad);
     else
       g_value_set_double (&v, bad[i].bad);
     fail_unless (g_param_value_validate (ps, &v), "%s=%g accepted",
@@ -265,6 +290,7 @@ detect_suite (void)
   tcase_add_test (tc, test_moving_square);
   tcase_add_test (tc, test_static_scene);
   tcase_add_test (tc, test_messages);
+  tcase_add_test (tc, test_interval);
   tcase_add_test (tc, test_id_survives_occlusion);
   tcase_add_test (tc, test_properties);
   tcase_add_test (tc, test_bad_format_is_an_error);
