@@ -97,7 +97,20 @@ hamming (const uint8_t *a, const uint8_t *b)
  * and passes CMT's two tests; a model keypoint keeps its closest frame
  * keypoint. Returns the matches, their positions in s->px, s->py and their
  * model indices in s->match[0..]. */
-static int
+/* Without it GCC builds for x86-64's baseline, which has no popcount
+ * instruction, and every word of every pair went through libgcc's
+ * __popcountdi2 (1.5% of the automatic pipeline on PETS); the loader picks
+ * the clone the CPU runs. */
+#if defined(__x86_64__) && defined(__has_attribute)
+#if __has_attribute (target_clones)
+#define CT_POPCOUNT_CLONES __attribute__ ((target_clones ("popcnt", "default")))
+#endif
+#endif
+#ifndef CT_POPCOUNT_CLONES
+#define CT_POPCOUNT_CLONES
+#endif
+
+CT_POPCOUNT_CLONES static int
 match (const ct_keymodel *m, const ct_keypoint *kps, int n,
     ct_recover_scratch *s)
 {
