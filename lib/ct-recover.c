@@ -93,10 +93,6 @@ hamming (const uint8_t *a, const uint8_t *b)
   return d;
 }
 
-/* Each frame keypoint's nearest model keypoint, kept when it is of the box
- * and passes CMT's two tests; a model keypoint keeps its closest frame
- * keypoint. Returns the matches, their positions in s->px, s->py and their
- * model indices in s->match[0..]. */
 /* Without it GCC builds for x86-64's baseline, which has no popcount
  * instruction, and every word of every pair went through libgcc's
  * __popcountdi2 (1.5% of the automatic pipeline on PETS); the loader picks
@@ -110,6 +106,10 @@ hamming (const uint8_t *a, const uint8_t *b)
 #define CT_POPCOUNT_CLONES
 #endif
 
+/* Each frame keypoint's nearest model keypoint, kept when it is of the box
+ * and passes CMT's two tests; a model keypoint keeps its closest frame
+ * keypoint. Returns the matches, their positions in s->px, s->py and their
+ * model indices in s->match[0..]. */
 CT_POPCOUNT_CLONES static int
 match (const ct_keymodel *m, const ct_keypoint *kps, int n,
     ct_recover_scratch *s)
