@@ -8,7 +8,10 @@ Detectors:
   cornertrack gets; every blob scores 1, as a blob has no confidence.
 - "HOG": OpenCV's HOG people detector (Dalal and Triggs, 2005); its box is
   the person inside the 64x128 window, which holds a margin of 16 px on
-  each side of its training people, and its SVM margin is the score.
+  each side of its training people, and its SVM margin is the score. The
+  window finds people 96 px tall or taller, and PETS's walkers are about
+  80 px: frames narrower than 1280 px are enlarged 1.5 times first (the
+  boxes are brought back), which doubles its recall there.
 
     auto_peers.py VIDEO LAST DETECTOR TRACKER OUT.txt
 """
@@ -24,6 +27,7 @@ import ctpeers
 MIN_AREA, MIN_FILL, SPLIT_VALLEY = 100, 0.2, 0.6
 MIN_PIECE = 3  # lib/detect/ct-groups.cpp's narrowest piece
 HOG_MARGIN = 16 / 64, 16 / 128  # of the window, each side (Dalal-Triggs)
+HOG_ENLARGE, HOG_ENLARGE_BELOW = 1.5, 1280  # the factor, and for what width
 
 
 def split_blob(blob, x, y):
@@ -80,9 +84,13 @@ class Hog:
         self.hog.setSVMDetector(cv2.HOGDescriptor_getDefaultPeopleDetector())
 
     def __call__(self, img):
+        k = HOG_ENLARGE if img.shape[1] < HOG_ENLARGE_BELOW else 1.0
+        if k != 1.0:
+            img = cv2.resize(img, None, fx=k, fy=k,
+                             interpolation=cv2.INTER_LINEAR)
         rects, weights = self.hog.detectMultiScale(
             img, winStride=(8, 8), padding=(8, 8), scale=1.05)
-        r = np.array(rects, float).reshape(-1, 4)
+        r = np.array(rects, float).reshape(-1, 4) / k
         margin = r[:, 2:] * HOG_MARGIN
         boxes = np.column_stack([r[:, :2] + margin,
                                  r[:, :2] + r[:, 2:] - margin])
