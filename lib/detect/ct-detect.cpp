@@ -200,12 +200,9 @@ collect (ct_detector *d)
     if (area < p.min_area || area > p.max_area
         || cells < p.min_fill * (double) r.area ())
       continue;
-    if (p.split_valley <= 0.0) {
-      add_object (d, r, cells);
-      continue;
-    }
     d->parts.clear ();
-    ct_split_blob (d->labels, i, r, p.split_valley, d->groups, d->parts);
+    ct_split_blob (d->labels, i, r, cells, p.split_valley, d->groups,
+        d->parts);
     for (const ct_blob_part &part : d->parts)
       add_object (d, part.box, part.cells);
   }

@@ -54,10 +54,16 @@ deepest_cut (ct_groups_scratch &s, int a, int b, double valley)
   return cut;
 }
 
+/* The piece [a, b) as a part: its own box, found by a scan of its rows
+ * unless it is the whole blob, whose box and pixels the caller knows. */
 static void
-emit (const cv::Mat &labels, int label, const cv::Rect &box,
+emit (const cv::Mat &labels, int label, const cv::Rect &box, int cells_all,
     const ct_groups_scratch &s, int a, int b, std::vector<ct_blob_part> &parts)
 {
+  if (a == 0 && b == box.width) {
+    parts.push_back ({ box, cells_all });
+    return;
+  }
   int x0 = a, x1 = b - 1, cells = 0;
   while (x0 <= x1 && s.counts[x0] == 0)
     x0++;
@@ -84,8 +90,13 @@ emit (const cv::Mat &labels, int label, const cv::Rect &box,
 
 void
 ct_split_blob (const cv::Mat &labels, int label, const cv::Rect &box,
-    double valley, ct_groups_scratch &s, std::vector<ct_blob_part> &parts)
+    int cells, double valley, ct_groups_scratch &s,
+    std::vector<ct_blob_part> &parts)
 {
+  if (valley <= 0.0) {
+    parts.push_back ({ box, cells });
+    return;
+  }
   int w = box.width;
   s.counts.assign ((size_t) w, 0);
   s.smooth.resize ((size_t) w);
@@ -101,12 +112,12 @@ ct_split_blob (const cv::Mat &labels, int label, const cv::Rect &box,
     auto [a, b] = s.ranges.back ();
     s.ranges.pop_back ();
     int cut = -1;
-    if (valley > 0.0 && b - a >= 2 * MIN_PIECE + 1) {
+    if (b - a >= 2 * MIN_PIECE + 1) {
       smooth_range (s, a, b);
       cut = deepest_cut (s, a, b, valley);
     }
     if (cut < 0) {
-      emit (labels, label, box, s, a, b, parts);
+      emit (labels, label, box, cells, s, a, b, parts);
       continue;
     }
     /* The right piece is pushed first so that pieces come out left to

@@ -22,10 +22,12 @@ struct ct_groups_scratch {
 };
 
 /* Appends to parts the pieces of blob `label` (box: its bounding box in
- * labels): the blob is cut at the deepest column below `valley` times the
- * lower of the profile's peaks on either side, and each piece again, until
- * no valley is that deep. valley 0 keeps the blob whole. */
+ * labels, cells: its pixels): the blob is cut at the deepest column below
+ * `valley` times the lower of the profile's peaks on either side, and each
+ * piece again, until no valley is that deep. valley 0 keeps the blob
+ * whole. */
 void ct_split_blob (const cv::Mat &labels, int label, const cv::Rect &box,
-    double valley, ct_groups_scratch &s, std::vector<ct_blob_part> &parts);
+    int cells, double valley, ct_groups_scratch &s,
+    std::vector<ct_blob_part> &parts);
 
 #endif
