@@ -238,6 +238,60 @@ START_TEST (test_bad_params_and_input)
 }
 END_TEST
 
+/* img as colour in one of the packed layouts, three distinct channels. */
+static void
+colourise (ct_format format, uint8_t *out)
+{
+  int bpp = format == CT_FORMAT_BGRX ? 4 : 3;
+  for (int i = 0; i < W * H; i++) {
+    uint8_t r = img[i], g = (uint8_t) (60 + img[i] / 2),
+        b = (uint8_t) (200 - img[i] / 2);
+    uint8_t *p = out + (size_t) i * bpp;
+    p[0] = format == CT_FORMAT_RGB ? r : b;
+    p[1] = g;
+    p[2] = format == CT_FORMAT_RGB ? b : r;
+    if (bpp == 4)
+      p[3] = (uint8_t) (i * 37);  /* the x byte is not the image's */
+  }
+}
+
+START_TEST (test_colour_formats_agree)
+{
+  /* Every packed layout is converted to RGB before MOG2, and the x byte
+   * ignored: one scene gives the same objects in each. */
+  static uint8_t buf[3][W * H * 4];
+  const ct_format formats[3] = { CT_FORMAT_RGB, CT_FORMAT_BGR,
+    CT_FORMAT_BGRX };
+  ct_detector *d[3];
+  for (int k = 0; k < 3; k++)
+    d[k] = detector ();
+  ct_error err;
+  for (int f = 0; f < 50; f++) {
+    render (f < 40 ? 0 : 40 + 5 * f - 200, 100, f < 40 ? 0 : 36);
+    const ct_detection *o[3];
+    int n[3];
+    for (int k = 0; k < 3; k++) {
+      int stride = W * (formats[k] == CT_FORMAT_BGRX ? 4 : 3);
+      colourise (formats[k], buf[k]);
+      ct_frame fr = { formats[k], W, H, { buf[k], NULL, NULL },
+        { stride, 0, 0 } };
+      ck_assert_msg (ct_detector_process (d[k], &fr, &err) == CT_OK, "%s",
+          err.message);
+      o[k] = ct_detector_objects (d[k], &n[k]);
+    }
+    if (f >= 45)
+      ck_assert_int_eq (n[0], 1);
+    for (int k = 1; k < 3; k++) {
+      ck_assert_int_eq (n[k], n[0]);
+      for (int i = 0; i < n[0]; i++)
+        ck_assert_float_ge (ct_box_iou (o[k][i].box, o[0][i].box), 0.99f);
+    }
+  }
+  for (int k = 0; k < 3; k++)
+    ct_detector_free (d[k]);
+}
+END_TEST
+
 static Suite *
 detect_suite (void)
 {
@@ -248,6 +302,7 @@ detect_suite (void)
   tcase_add_test (tc, test_static_scene_has_no_objects);
   tcase_add_test (tc, test_small_and_thin_objects_are_dropped);
   tcase_add_test (tc, test_side_by_side_are_split);
+  tcase_add_test (tc, test_colour_formats_agree);
   tcase_add_test (tc, test_bad_params_and_input);
   suite_add_tcase (s, tc);
   return s;
