@@ -33,7 +33,7 @@ ct_params_init (ct_params *p)
   p->colour_hold = 0.6;
   p->model_update = 0.01;
   p->scale_gain = 0.25;
-  p->duplicate_iou = 0.4;
+  p->duplicate_iou = 0.2;
   p->max_targets = 64;
   p->lost_fraction = 0.25;
   p->lost_timeout = 25;

@@ -1023,8 +1023,9 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
   /**
    * GstCornerTrack:duplicate-iou:
    *
-   * Two tracks whose boxes overlap by more than this IoU are taken to follow
-   * one object: the one matching its own colour less is lost (and dropped
+   * Two tracks whose boxes overlap by more than this IoU are not both seen
+   * (one has converged on the other's object, or stands behind it): the one
+   * matching its own colour less is lost while they overlap (and dropped
    * after #GstCornerTrack:lost-timeout frames). 1 turns it off.
    */
   g_object_class_install_property (gobject_class, PROP_DUPLICATE_IOU,

@@ -147,11 +147,13 @@ typedef struct {
    * measure drifts upwards (docs/parameters.md), so the default damps it.
    * [0, 1]; 0.25. */
   double scale_gain;
-  /* Two tracks whose boxes overlap by more than this IoU follow one object:
-   * the one whose colour matches its own model less is lost, and dropped
-   * after lost_timeout such frames. Not in the paper, where nothing stops two
-   * targets from converging on one person once one has lost its own.
-   * (0, 1]; 1 turns it off; 0.4. */
+  /* Two tracks whose boxes overlap by more than this IoU are not both
+   * seen: one has converged on the other's object, or stands behind it.
+   * The one whose colour matches its own model less is lost while they
+   * overlap, and dropped after lost_timeout such frames. Not in the paper,
+   * where nothing stops two targets from converging on one person once one
+   * has lost its own. (0, 1]; 1 turns it off; 0.2, chosen by leaving one
+   * sequence out (docs/parameters.md). */
   double duplicate_iou;
 
   /* Track management, not in the paper. */
