@@ -21,6 +21,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # (MOTA: 0.1) or less twice its standard error, whichever is more. Deer's
 # was raised on 2026-12-15 with keypoint recovery (0.567, 0.596, 0.530):
 # without it, seed 3 loses the deer (0.184) and the mean falls under it.
+# The multi-target MOTA guards were raised the same way with duplicate_iou
+# 0.2 (PETS 0.279, 0.299, 0.161; ADL-Rundle-6 -0.246, -0.242, -0.260).
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
     "otb_deer": 0.514, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
@@ -28,8 +30,8 @@ MIN_SUCCESS_AUC = {
     "vot_bag": 0.448,
 }
 MIN_MOT = {
-    "pets09_s2l1": {"mota": 0.130, "idf1": 0.441},
-    "mot15_adl_rundle6_part": {"mota": -0.367, "idf1": 0.299},
+    "pets09_s2l1": {"mota": 0.146, "idf1": 0.441},
+    "mot15_adl_rundle6_part": {"mota": -0.349, "idf1": 0.299},
 }
 # The protocol "no initial boxes", cornertrackdetect starting the tracks
 # (cornertrack-eval --detect), set the same way on 2026-12-15 with the split
