@@ -57,16 +57,23 @@ detector (void)
   return detector_scaled (1);
 }
 
+/* The objects d finds on f. */
 static int
-process (ct_detector *d)
+process_frame (ct_detector *d, const ct_frame *f)
 {
-  ct_frame g = { CT_FORMAT_GRAY8, W, H, { img, NULL, NULL }, { W, 0, 0 } };
   ct_error err;
-  ck_assert_msg (ct_detector_process (d, &g, &err) == CT_OK, "%s",
+  ck_assert_msg (ct_detector_process (d, f, &err) == CT_OK, "%s",
       err.message);
   int n;
   ct_detector_objects (d, &n);
   return n;
+}
+
+static int
+process (ct_detector *d)
+{
+  ct_frame g = { CT_FORMAT_GRAY8, W, H, { img, NULL, NULL }, { W, 0, 0 } };
+  return process_frame (d, &g);
 }
 
 START_TEST (test_moving_square_is_found)
@@ -265,7 +272,6 @@ START_TEST (test_colour_formats_agree)
   ct_detector *d[3];
   for (int k = 0; k < 3; k++)
     d[k] = detector ();
-  ct_error err;
   for (int f = 0; f < 50; f++) {
     render (f < 40 ? 0 : 40 + 5 * f - 200, 100, f < 40 ? 0 : 36);
     const ct_detection *o[3];
@@ -275,9 +281,8 @@ START_TEST (test_colour_formats_agree)
       colourise (formats[k], buf[k]);
       ct_frame fr = { formats[k], W, H, { buf[k], NULL, NULL },
         { stride, 0, 0 } };
-      ck_assert_msg (ct_detector_process (d[k], &fr, &err) == CT_OK, "%s",
-          err.message);
-      o[k] = ct_detector_objects (d[k], &n[k]);
+      n[k] = process_frame (d[k], &fr);
+      o[k] = ct_detector_objects (d[k], NULL);
     }
     if (f >= 45)
       ck_assert_int_eq (n[0], 1);

@@ -162,14 +162,23 @@ ct_detector_reset (ct_detector *d)
   d->objects.clear ();
 }
 
+/* cells of the model's mask as an area in the frame's pixels, when it lies
+ * within [min_area, max_area]; -1 otherwise. */
+static double
+frame_area (const ct_detector *d, int cells)
+{
+  double area = (double) cells * d->scale * d->scale;
+  return area < d->params.min_area || area > d->params.max_area ? -1.0
+      : area;
+}
+
 /* One object in the frame's pixels, clipped to it, when it is large
  * enough. */
 static void
 add_object (ct_detector *d, const cv::Rect &r, int cells)
 {
-  const ct_detect_params &p = d->params;
-  double area = (double) cells * d->scale * d->scale;
-  if (area < p.min_area || area > p.max_area)
+  double area = frame_area (d, cells);
+  if (area < 0.0)
     return;
   float s = (float) d->scale, fw = (float) d->width, fh = (float) d->height;
   ct_detection o;
@@ -196,8 +205,7 @@ collect (ct_detector *d)
         d->stats.at<int> (i, cv::CC_STAT_TOP),
         d->stats.at<int> (i, cv::CC_STAT_WIDTH),
         d->stats.at<int> (i, cv::CC_STAT_HEIGHT));
-    double area = (double) cells * d->scale * d->scale;
-    if (area < p.min_area || area > p.max_area
+    if (frame_area (d, cells) < 0.0
         || cells < p.min_fill * (double) r.area ())
       continue;
     d->parts.clear ();
