@@ -6,11 +6,6 @@
 
 #include <math.h>
 
-/* The gain in Bhattacharyya coefficient a shift must make for the box to
- * move: less is the noise of a histogram over a moving box, and would take
- * a box its corners hold well off them. */
-#define GAIN_MARGIN 0.01
-
 static void
 shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
 {
@@ -57,7 +52,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
       rho = rho_last;
     }
   }
-  if (!(rho > rho0 + GAIN_MARGIN))
+  if (!(rho > rho0 + CT_SEARCH_GAIN_MARGIN))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'
    * measured motion: fed back, each correction was taken for motion and the

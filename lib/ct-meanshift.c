@@ -32,20 +32,73 @@ ellipse_of (const ct_binmap *map, ct_box b)
   return e;
 }
 
-/* Adds the box's pixels to hist with the Epanechnikov profile over the
- * ellipse inscribed in it; returns the sum of the weights. */
-static float
-box_histogram (const ct_binmap *map, ct_box b, float *hist)
+/* Whether the pixel at normalised offset (nx, ny) from the ellipse's centre
+ * is inside it: the one test both the histogram and the shift use. */
+static inline bool
+inside_ellipse (float nx, float ny)
+{
+  return nx * nx + ny * ny < 1.0f;
+}
+
+/* The first and last columns of row y inside the ellipse (xa > xb when
+ * none). Rounding keeps the test monotone in |x - cx|, so the inside of a
+ * row is one run: found from the chord's closed form, then settled by the
+ * test itself, it holds exactly the pixels a scan of the whole row would
+ * keep. Skipping the rest saves a quarter of the box and a mispredicted
+ * branch at each end of every row. */
+static void
+row_run (const ellipse *e, float ny, int *xa, int *xb)
+{
+  float half = e->ax * sqrtf (fmaxf (1.0f - ny * ny, 0.0f));
+  int a = (int) fmaxf (ceilf (e->cx - half), (float) e->x0);
+  int b = (int) fminf (floorf (e->cx + half), (float) e->x1);
+  while (a > e->x0 && inside_ellipse ((a - 1 - e->cx) / e->ax, ny))
+    a--;
+  while (a <= b && !inside_ellipse ((a - e->cx) / e->ax, ny))
+    a++;
+  if (b < a - 1)
+    b = a - 1;
+  while (b < e->x1 && inside_ellipse ((b + 1 - e->cx) / e->ax, ny))
+    b++;
+  while (b >= a && !inside_ellipse ((b - e->cx) / e->ax, ny))
+    b--;
+  *xa = a;
+  *xb = b;
+}
+
+/* A large box is read on a grid of every step-th pixel that still holds
+ * CT_SEARCH_SAMPLES of them: on 1080p video a near walker's box has ten
+ * times as many pixels, and reading them all was a quarter of the frame.
+ * The grid is the image's, so that every position of the search reads
+ * pixels of the same lattice. */
+static int
+grid_step (const ellipse *e)
+{
+  float step = sqrtf (3.14159265f * e->ax * e->ay / CT_SEARCH_SAMPLES);
+  return step < 2.0f ? 1 : (int) step;
+}
+
+static int
+grid_first (int from, int step)
+{
+  return (from + step - 1) / step * step;
+}
+
+float
+ct_box_histogram (const ct_binmap *map, ct_box b, float *hist)
 {
   ellipse e = ellipse_of (map, b);
   if (!(e.ax > 0.5f && e.ay > 0.5f))
     return 0.0f;
   float cx = e.cx, cy = e.cy, ax = e.ax, ay = e.ay;
   float total = 0.0f;
-  for (int y = e.y0; y <= e.y1; y++) {
+  int step = grid_step (&e);
+  for (int y = grid_first (e.y0, step); y <= e.y1; y += step) {
     const uint16_t *row = map->bins + (size_t) y * map->width;
     float ny = (y - cy) / ay;
-    for (int x = e.x0; x <= e.x1; x++) {
+    int xa, xb;
+    row_run (&e, ny, &xa, &xb);
+    for (int x = grid_first (xa, step); x <= xb; x += step) {
       float nx = (x - cx) / ax;
       float k = ct_epanechnikov (nx * nx + ny * ny);
       hist[row[x]] += k;
@@ -53,6 +106,15 @@ box_histogram (const ct_binmap *map, ct_box b, float *hist)
     }
   }
   return total;
+}
+
+/* Counts row's pixels from xa to xb into hist; returns how many. */
+static float
+count_run (const uint16_t *row, int xa, int xb, float *hist)
+{
+  for (int x = xa; x <= xb; x++)
+    hist[row[x]] += 1.0f;
+  return xb >= xa ? (float) (xb - xa + 1) : 0.0f;
 }
 
 /* The ring between b and b grown by margin on every side, unweighted. */
@@ -63,15 +125,19 @@ ring_histogram (const ct_binmap *map, ct_box b, float margin, float *hist)
   int y0 = (int) fmaxf (floorf (b.y - margin), 0.0f);
   int x1 = (int) fminf (ceilf (b.x + b.w + margin), (float) map->width - 1);
   int y1 = (int) fminf (ceilf (b.y + b.h + margin), (float) map->height - 1);
+  /* A row that crosses b leaves out the pixels ct_box_contains puts in it,
+   * ceil (b.x) to floor (b.x + b.w); the counts are whole numbers, so the
+   * order they are added in does not matter. */
+  int in0 = (int) fmaxf (ceilf (b.x), (float) x0);
+  int in1 = (int) fminf (floorf (b.x + b.w), (float) x1);
   float total = 0.0f;
   for (int y = y0; y <= y1; y++) {
     const uint16_t *row = map->bins + (size_t) y * map->width;
-    for (int x = x0; x <= x1; x++) {
-      if (ct_box_contains (&b, (float) x, (float) y))
-        continue;
-      hist[row[x]] += 1.0f;
-      total += 1.0f;
-    }
+    if ((float) y >= b.y && (float) y <= b.y + b.h && in0 <= in1)
+      total += count_run (row, x0, in0 - 1, hist)
+          + count_run (row, in1 + 1, x1, hist);
+    else
+      total += count_run (row, x0, x1, hist);
   }
   ct_hist_normalise (hist, total);
 }
@@ -82,7 +148,7 @@ ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
 {
   memset (model, 0, CT_HIST_BINS * sizeof *model);
   memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
-  box_histogram (map, b, model);
+  ct_box_histogram (map, b, model);
   ring_histogram (map, b, margin, scratch);
   /* Colours common around the box count less in the model: v_u = o* / o_u,
    * o* the smallest non-zero share of the ring. */
@@ -104,7 +170,7 @@ ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
     float *scratch)
 {
   memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
-  ct_hist_normalise (scratch, box_histogram (map, b, scratch));
+  ct_hist_normalise (scratch, ct_box_histogram (map, b, scratch));
   return ct_bhattacharyya (scratch, model);
 }
 
@@ -121,15 +187,15 @@ shift_once (const ct_binmap *map, ct_box b, const float *model,
     weight[u] = cand[u] > 0.0f && model[u] > 0.0f
         ? sqrt ((double) model[u] / cand[u]) : 0.0;
   ellipse e = ellipse_of (map, b);
-  float cx = e.cx, cy = e.cy, ax = e.ax, ay = e.ay;
+  float cy = e.cy, ay = e.ay;
   double sx = 0.0, sy = 0.0, sw = 0.0;
-  for (int y = e.y0; y <= e.y1; y++) {
+  int step = grid_step (&e);
+  for (int y = grid_first (e.y0, step); y <= e.y1; y += step) {
     const uint16_t *row = map->bins + (size_t) y * map->width;
     float ny = (y - cy) / ay;
-    for (int x = e.x0; x <= e.x1; x++) {
-      float nx = (x - cx) / ax;
-      if (nx * nx + ny * ny >= 1.0f)
-        continue;
+    int xa, xb;
+    row_run (&e, ny, &xa, &xb);
+    for (int x = grid_first (xa, step); x <= xb; x += step) {
       double w = weight[row[x]];
       if (w == 0.0)
         continue;
@@ -158,7 +224,7 @@ ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
   for (int it = 0; it < max_iterations; it++) {
     ct_binmap_fill_box (map, frame, b);
     memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
-    ct_hist_normalise (scratch, box_histogram (map, b, scratch));
+    ct_hist_normalise (scratch, ct_box_histogram (map, b, scratch));
     if (it == 0)
       *rho_start = ct_bhattacharyya (scratch, model);
     float nx, ny;

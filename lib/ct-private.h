@@ -166,6 +166,12 @@ double ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
 void ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
     float *scratch);
 
+/* The box's Epanechnikov-weighted histogram over the ellipse inscribed in
+ * it, added to hist (not normalised); returns the sum of the weights. A box
+ * with more than CT_SEARCH_SAMPLES pixels is read on a grid (ct-meanshift.c
+ * says why). */
+float ct_box_histogram (const ct_binmap *map, ct_box b, float *hist);
+
 /* Bhattacharyya coefficient between the box's histogram and model. */
 double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
     float *scratch);
@@ -182,6 +188,17 @@ ct_box ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
 /* Mean-shift steps at most per frame; it stops earlier once a step moves the
  * box less than half a pixel. */
 #define CT_MEAN_SHIFT_STEPS 20
+
+/* The gain in Bhattacharyya coefficient a shift must make for the box to
+ * move: less is the noise of a histogram over a moving box, and would take
+ * a box its corners hold well off them. */
+#define CT_SEARCH_GAIN_MARGIN 0.01
+
+/* The pixels a box's histogram reads at least: the coefficient of a
+ * histogram of n samples over B bins is low by about (B - 1) / 8n, and n
+ * of (512 - 1) / (8 x CT_SEARCH_GAIN_MARGIN), 6388, keeps that under the
+ * margin a shift must gain. */
+#define CT_SEARCH_SAMPLES 6400
 
 /* ---- shape likelihood (ct-shape.c), eq. 6-8 ---- */
 

@@ -212,6 +212,121 @@ START_TEST (test_box_model_background_weighted)
 }
 END_TEST
 
+/* The scans the box histograms replaced: every pixel of the box's
+ * rectangle, those outside the ellipse weighed 0, and every pixel of the
+ * grown rectangle tested against the box for the ring. */
+static float
+scan_box (const ct_binmap *m, ct_box b, float *hist)
+{
+  ct_pt c = ct_box_centre (b);
+  float ax = b.w / 2, ay = b.h / 2, total = 0.0f;
+  int x0 = (int) fmaxf (ceilf (c.x - ax), 0.0f);
+  int y0 = (int) fmaxf (ceilf (c.y - ay), 0.0f);
+  int x1 = (int) fminf (floorf (c.x + ax), (float) m->width - 1);
+  int y1 = (int) fminf (floorf (c.y + ay), (float) m->height - 1);
+  for (int y = y0; y <= y1; y++)
+    for (int x = x0; x <= x1; x++) {
+      float nx = (x - c.x) / ax, ny = (y - c.y) / ay;
+      float k = ct_epanechnikov (nx * nx + ny * ny);
+      hist[m->bins[y * m->width + x]] += k;
+      total += k;
+    }
+  return total;
+}
+
+static void
+scan_model (const ct_binmap *m, ct_box b, float margin, float *model)
+{
+  static float ring[CT_HIST_BINS];
+  memset (model, 0, CT_HIST_BINS * sizeof *model);
+  memset (ring, 0, sizeof ring);
+  scan_box (m, b, model);
+  int x0 = (int) fmaxf (floorf (b.x - margin), 0.0f);
+  int y0 = (int) fmaxf (floorf (b.y - margin), 0.0f);
+  int x1 = (int) fminf (ceilf (b.x + b.w + margin), (float) m->width - 1);
+  int y1 = (int) fminf (ceilf (b.y + b.h + margin), (float) m->height - 1);
+  float n = 0.0f, least = INFINITY, total = 0.0f;
+  for (int y = y0; y <= y1; y++)
+    for (int x = x0; x <= x1; x++)
+      if (!ct_box_contains (&b, (float) x, (float) y)) {
+        ring[m->bins[y * m->width + x]] += 1.0f;
+        n += 1.0f;
+      }
+  ct_hist_normalise (ring, n);
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    if (ring[u] > 0.0f)
+      least = fminf (least, ring[u]);
+  for (int u = 0; u < CT_HIST_BINS; u++) {
+    if (ring[u] > 0.0f)
+      model[u] *= least / ring[u];
+    total += model[u];
+  }
+  ct_hist_normalise (model, total);
+}
+
+START_TEST (test_box_histogram_as_scanned)
+{
+  /* Boxes small enough to be read at every pixel, at sub-pixel positions,
+   * some across the map's edges: the same bits as the whole scan. */
+  enum { W = 97, H = 83 };
+  static uint16_t bins[W * H];
+  uint32_t s = 12345;
+  for (int i = 0; i < W * H; i++) {
+    s = s * 1664525u + 1013904223u;
+    bins[i] = (uint16_t) (s >> 23);
+  }
+  ct_binmap m = { W, H, bins, NULL, 0 };
+  static float got[CT_HIST_BINS], want[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  for (int i = 0; i < 300; i++) {
+    s = s * 1664525u + 1013904223u;
+    float x = (float) (s % 12000) / 100.0f - 15.0f;
+    s = s * 1664525u + 1013904223u;
+    float y = (float) (s % 10000) / 100.0f - 15.0f;
+    s = s * 1664525u + 1013904223u;
+    float w = 1.0f + (float) (s % 7000) / 100.0f;
+    float h = 1.0f + (float) ((s >> 16) % 7000) / 100.0f;
+    ct_box b = { x, y, w, h };
+    memset (got, 0, sizeof got);
+    memset (want, 0, sizeof want);
+    ck_assert_float_eq (ct_box_histogram (&m, b, got), scan_box (&m, b, want));
+    ck_assert_mem_eq (got, want, sizeof got);
+    ct_box_model (&m, b, 8.0f, got, scratch);
+    scan_model (&m, b, 8.0f, want);
+    ck_assert_mem_eq (got, want, sizeof got);
+  }
+}
+END_TEST
+
+START_TEST (test_box_histogram_grid)
+{
+  /* A 300x300 box is read on a grid of every third pixel, over the 10x10
+   * patches of colour of a scene: the histogram is nearly the whole
+   * scan's, from a ninth of the pixels. */
+  enum { W = 400 };
+  static uint16_t bins[W * W];
+  uint32_t s = 777;
+  uint16_t patch[40 * 40];
+  for (int i = 0; i < 40 * 40; i++) {
+    s = s * 1664525u + 1013904223u;
+    patch[i] = (uint16_t) (s >> 23);
+  }
+  for (int y = 0; y < W; y++)
+    for (int x = 0; x < W; x++)
+      bins[y * W + x] = patch[(y / 10) * 40 + x / 10];
+  ct_binmap m = { W, W, bins, NULL, 0 };
+  static float grid[CT_HIST_BINS], full[CT_HIST_BINS];
+  ct_box b = { 50.5f, 40.25f, 300, 300 };
+  float n_grid = ct_box_histogram (&m, b, grid);
+  float n_full = scan_box (&m, b, full);
+  ck_assert_float_lt (n_grid, n_full / 8.0f);
+  ck_assert_float_gt (n_grid, n_full / 10.0f);
+  ct_hist_normalise (grid, n_grid);
+  ct_hist_normalise (full, n_full);
+  ck_assert_double_gt (ct_bhattacharyya (grid, full),
+      1.0 - CT_SEARCH_GAIN_MARGIN);
+}
+END_TEST
+
 START_TEST (test_mean_shift_converges)
 {
   static uint16_t bins[60 * 60];
@@ -675,6 +790,8 @@ math_suite (void)
   suite_add_tcase (s, lik);
   TCase *ms = tcase_create ("meanshift");
   tcase_add_test (ms, test_box_model_background_weighted);
+  tcase_add_test (ms, test_box_histogram_as_scanned);
+  tcase_add_test (ms, test_box_histogram_grid);
   tcase_add_test (ms, test_mean_shift_converges);
   tcase_add_test (ms, test_search_from_last_box);
   tcase_add_test (ms, test_model_update);
