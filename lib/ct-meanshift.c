@@ -40,12 +40,12 @@ inside_ellipse (float nx, float ny)
   return nx * nx + ny * ny < 1.0f;
 }
 
-/* The first and last columns of row y inside the ellipse (xa > xb when
- * none). Rounding keeps the test monotone in |x - cx|, so the inside of a
- * row is one run: found from the chord's closed form, then settled by the
- * test itself, it holds exactly the pixels a scan of the whole row would
- * keep. Skipping the rest saves a quarter of the box and a mispredicted
- * branch at each end of every row. */
+/* The first and last columns inside the ellipse of the row at normalised
+ * height ny (xa > xb when none). Rounding keeps the test monotone in
+ * |x - cx|, so the inside of a row is one run: found from the chord's
+ * closed form, then settled by the test itself, it holds exactly the pixels
+ * a scan of the whole row would keep. Skipping the rest saves a fifth of
+ * the box and a mispredicted branch at each end of every row. */
 static void
 row_run (const ellipse *e, float ny, int *xa, int *xb)
 {
@@ -66,11 +66,11 @@ row_run (const ellipse *e, float ny, int *xa, int *xb)
   *xb = b;
 }
 
-/* A large box is read on a grid of every step-th pixel that still holds
- * CT_SEARCH_SAMPLES of them: on 1080p video a near walker's box has ten
- * times as many pixels, and reading them all was a quarter of the frame.
- * The grid is the image's, so that every position of the search reads
- * pixels of the same lattice. */
+/* A large box is read on a grid of every step-th pixel, the step as long
+ * as leaves CT_SEARCH_SAMPLES pixels of the ellipse on it: on 1080p video a
+ * near walker's box has ten times as many, and reading them all was a
+ * fifth of the frame's time. The grid is the image's, so that every
+ * position of the search reads pixels of the same lattice. */
 static int
 grid_step (const ellipse *e)
 {

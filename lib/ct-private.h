@@ -167,9 +167,9 @@ void ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
     float *scratch);
 
 /* The box's Epanechnikov-weighted histogram over the ellipse inscribed in
- * it, added to hist (not normalised); returns the sum of the weights. A box
- * with more than CT_SEARCH_SAMPLES pixels is read on a grid (ct-meanshift.c
- * says why). */
+ * it, added to hist (not normalised); returns the sum of the weights. An
+ * ellipse of four times CT_SEARCH_SAMPLES pixels or more is read on a grid
+ * (ct-meanshift.c says why). */
 float ct_box_histogram (const ct_binmap *map, ct_box b, float *hist);
 
 /* Bhattacharyya coefficient between the box's histogram and model. */

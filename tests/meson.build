@@ -42,6 +42,10 @@ bench_soak = executable('bench-soak', 'bench-soak.c',
   dependencies : [scene_dep, libm])
 benchmark('soak', bench_soak, timeout : 3600)
 
+bench_search = executable('bench-search', 'bench-search.c',
+  dependencies : [scene_dep, libm])
+benchmark('search', bench_search, timeout : 600)
+
 bench_klt = executable('bench-klt', 'bench-klt.cpp',
   dependencies : [scene_dep, opencv_dep])
 benchmark('klt', bench_klt, timeout : 1800)

@@ -1,0 +1,76 @@
+/* The box search's cost per box size, from a Crossing pedestrian to a
+ * walker near ADL-Rundle-6's camera: one mean-shift step (the box's
+ * histogram, the shift, the histogram where it ends) and one model update
+ * (the box and its ring), on a map of 10x10 patches of colour. The figures
+ * behind docs/evaluation.md's "box search" section.
+ * Usage: bench-search [calls]   (default 4000 per size and round) */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ct-private.h"
+
+enum { W = 1920, H = 1080 };
+
+static double
+now_us (void)
+{
+  struct timespec t;
+  clock_gettime (CLOCK_MONOTONIC, &t);
+  return t.tv_sec * 1e6 + t.tv_nsec / 1e3;
+}
+
+int
+main (int argc, char **argv)
+{
+  int calls = argc > 1 ? atoi (argv[1]) : 4000;
+  if (calls < 1) {
+    fprintf (stderr, "bench-search: at least one call\n");
+    return 1;
+  }
+  static uint16_t bins[W * H], patch[256];
+  uint32_t s = 2026;
+  for (int i = 0; i < 256; i++) {
+    s = s * 1664525u + 1013904223u;
+    patch[i] = (uint16_t) (s >> 23);
+  }
+  for (int y = 0; y < H; y++)
+    for (int x = 0; x < W; x++)
+      bins[y * W + x] = patch[((y / 10) * 7 + x / 10 * 3) % 256];
+  ct_binmap m = { W, H, bins, NULL, 0 };
+  static float model[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  const float sizes[][2] = { { 17, 50 }, { 30, 80 }, { 60, 60 },
+    { 100, 360 }, { 200, 600 } };
+  printf ("| box | mean-shift step, us | model update, us |\n|---|---|---|\n");
+  for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+    ct_box b = { 600.3f, 200.7f, sizes[k][0], sizes[k][1] };
+    ct_box_model (&m, b, 16.0f, model, scratch);
+    double step = 1e30, update = 1e30;
+    /* The best of three rounds: the machine's other load only adds. */
+    for (int r = 0; r < 3; r++) {
+      double t0 = now_us ();
+      for (int i = 0; i < calls; i++) {
+        ct_box c = b;
+        c.x += (float) (i % 7) * 0.3f;
+        c.y += (float) (i % 5) * 0.2f;
+        double rho0, rho;
+        ct_mean_shift (&m, NULL, c, model, 1, 10.0f, scratch, &rho0, &rho);
+      }
+      double t1 = now_us ();
+      for (int i = 0; i < calls; i++) {
+        ct_box c = b;
+        c.x += (float) (i % 7) * 0.3f;
+        ct_box_model (&m, c, 16.0f, model, scratch);
+      }
+      double t2 = now_us ();
+      if ((t1 - t0) / calls < step)
+        step = (t1 - t0) / calls;
+      if ((t2 - t1) / calls < update)
+        update = (t2 - t1) / calls;
+    }
+    printf ("| %gx%g | %.2f | %.2f |\n", sizes[k][0], sizes[k][1], step,
+        update);
+  }
+  return 0;
+}
