@@ -22,7 +22,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # was raised on 2026-12-15 with keypoint recovery (0.567, 0.596, 0.530):
 # without it, seed 3 loses the deer (0.184) and the mean falls under it.
 # The multi-target MOTA guards were raised the same way with duplicate_iou
-# 0.2 (PETS 0.279, 0.299, 0.161; ADL-Rundle-6 -0.246, -0.242, -0.260).
+# 0.2 (PETS 0.279, 0.299, 0.161; ADL-Rundle-6 -0.246, -0.242, -0.260), and
+# ADL-Rundle-6's again on 2026-12-21 with the box search's grid (MOTA
+# -0.225, -0.251, -0.243; IDF1 0.355, 0.347, 0.352; with --detect MOTA
+# -1.146, -1.165, -1.155 and IDF1 0.146, 0.156, 0.141).
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
     "otb_deer": 0.514, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
@@ -31,14 +34,14 @@ MIN_SUCCESS_AUC = {
 }
 MIN_MOT = {
     "pets09_s2l1": {"mota": 0.146, "idf1": 0.441},
-    "mot15_adl_rundle6_part": {"mota": -0.349, "idf1": 0.299},
+    "mot15_adl_rundle6_part": {"mota": -0.340, "idf1": 0.301},
 }
 # The protocol "no initial boxes", cornertrackdetect starting the tracks
 # (cornertrack-eval --detect), set the same way on 2026-12-15 with the split
 # of blobs side by side (PETS MOTA 0.445, 0.441, 0.452).
 MIN_MOT_DETECT = {
     "pets09_s2l1": {"mota": 0.346, "idf1": 0.488},
-    "mot15_adl_rundle6_part": {"mota": -1.281, "idf1": 0.089},
+    "mot15_adl_rundle6_part": {"mota": -1.256, "idf1": 0.097},
 }
 SEEDS = (1, 2, 3)
 
