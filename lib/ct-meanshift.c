@@ -117,9 +117,8 @@ count_run (const uint16_t *row, int xa, int xb, float *hist)
   return xb >= xa ? (float) (xb - xa + 1) : 0.0f;
 }
 
-/* The ring between b and b grown by margin on every side, unweighted. */
-static void
-ring_histogram (const ct_binmap *map, ct_box b, float margin, float *hist)
+void
+ct_ring_histogram (const ct_binmap *map, ct_box b, float margin, float *hist)
 {
   int x0 = (int) fmaxf (floorf (b.x - margin), 0.0f);
   int y0 = (int) fmaxf (floorf (b.y - margin), 0.0f);
@@ -149,7 +148,7 @@ ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
   memset (model, 0, CT_HIST_BINS * sizeof *model);
   memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
   ct_box_histogram (map, b, model);
-  ring_histogram (map, b, margin, scratch);
+  ct_ring_histogram (map, b, margin, scratch);
   /* Colours common around the box count less in the model: v_u = o* / o_u,
    * o* the smallest non-zero share of the ring. */
   float least = INFINITY;

@@ -172,6 +172,11 @@ void ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
  * (ct-meanshift.c says why). */
 float ct_box_histogram (const ct_binmap *map, ct_box b, float *hist);
 
+/* The normalised histogram of the ring between b and b grown by margin on
+ * every side, every pixel counted alike: the background of ct_box_model. */
+void ct_ring_histogram (const ct_binmap *map, ct_box b, float margin,
+    float *hist);
+
 /* Bhattacharyya coefficient between the box's histogram and model. */
 double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
     float *scratch);

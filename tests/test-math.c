@@ -212,7 +212,7 @@ START_TEST (test_box_model_background_weighted)
 }
 END_TEST
 
-/* The scans the box histograms replaced: every pixel of the box's
+/* The scans the box and ring histograms replaced: every pixel of the box's
  * rectangle, those outside the ellipse weighed 0, and every pixel of the
  * grown rectangle tested against the box for the ring. */
 static float
@@ -235,17 +235,13 @@ scan_box (const ct_binmap *m, ct_box b, float *hist)
 }
 
 static void
-scan_model (const ct_binmap *m, ct_box b, float margin, float *model)
+scan_ring (const ct_binmap *m, ct_box b, float margin, float *ring)
 {
-  static float ring[CT_HIST_BINS];
-  memset (model, 0, CT_HIST_BINS * sizeof *model);
-  memset (ring, 0, sizeof ring);
-  scan_box (m, b, model);
   int x0 = (int) fmaxf (floorf (b.x - margin), 0.0f);
   int y0 = (int) fmaxf (floorf (b.y - margin), 0.0f);
   int x1 = (int) fminf (ceilf (b.x + b.w + margin), (float) m->width - 1);
   int y1 = (int) fminf (ceilf (b.y + b.h + margin), (float) m->height - 1);
-  float n = 0.0f, least = INFINITY, total = 0.0f;
+  float n = 0.0f;
   for (int y = y0; y <= y1; y++)
     for (int x = x0; x <= x1; x++)
       if (!ct_box_contains (&b, (float) x, (float) y)) {
@@ -253,15 +249,6 @@ scan_model (const ct_binmap *m, ct_box b, float margin, float *model)
         n += 1.0f;
       }
   ct_hist_normalise (ring, n);
-  for (int u = 0; u < CT_HIST_BINS; u++)
-    if (ring[u] > 0.0f)
-      least = fminf (least, ring[u]);
-  for (int u = 0; u < CT_HIST_BINS; u++) {
-    if (ring[u] > 0.0f)
-      model[u] *= least / ring[u];
-    total += model[u];
-  }
-  ct_hist_normalise (model, total);
 }
 
 START_TEST (test_box_histogram_as_scanned)
@@ -276,7 +263,7 @@ START_TEST (test_box_histogram_as_scanned)
     bins[i] = (uint16_t) (s >> 23);
   }
   ct_binmap m = { W, H, bins, NULL, 0 };
-  static float got[CT_HIST_BINS], want[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  static float got[CT_HIST_BINS], want[CT_HIST_BINS];
   for (int i = 0; i < 300; i++) {
     s = s * 1664525u + 1013904223u;
     float x = (float) (s % 12000) / 100.0f - 15.0f;
@@ -290,8 +277,10 @@ START_TEST (test_box_histogram_as_scanned)
     memset (want, 0, sizeof want);
     ck_assert_float_eq (ct_box_histogram (&m, b, got), scan_box (&m, b, want));
     ck_assert_mem_eq (got, want, sizeof got);
-    ct_box_model (&m, b, 8.0f, got, scratch);
-    scan_model (&m, b, 8.0f, want);
+    memset (got, 0, sizeof got);
+    memset (want, 0, sizeof want);
+    ct_ring_histogram (&m, b, 8.0f, got);
+    scan_ring (&m, b, 8.0f, want);
     ck_assert_mem_eq (got, want, sizeof got);
   }
 }
@@ -324,6 +313,9 @@ START_TEST (test_box_histogram_grid)
   ct_hist_normalise (full, n_full);
   ck_assert_double_gt (ct_bhattacharyya (grid, full),
       1.0 - CT_SEARCH_GAIN_MARGIN);
+  /* The grid's least count is the one the margin asks for. */
+  ck_assert_double_ge (CT_SEARCH_SAMPLES,
+      (CT_HIST_BINS - 1) / (8 * CT_SEARCH_GAIN_MARGIN));
 }
 END_TEST
 
