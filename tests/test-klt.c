@@ -205,6 +205,57 @@ START_TEST (test_rotation)
 }
 END_TEST
 
+/* Features tracked at the last frame whose motion is within 0.5 px of
+ * (vx, 0). */
+static int
+followed_at (ct_klt *klt, float vx)
+{
+  int n, k = 0;
+  const ct_klt_feature *f = ct_klt_features (klt, &n);
+  for (int i = 0; i < n; i++)
+    if (f[i].status == CT_FEATURE_TRACKED
+        && hypotf (f[i].dx - vx, f[i].dy) < 0.5f)
+      k++;
+  return k;
+}
+
+/* 24 px a frame from the first frame on: a new feature has no motion to be
+ * sought along, and the pyramid must catch the whole of it (one level less
+ * follows 89 of the 480). Those that left the frame at the left are not
+ * counted. */
+START_TEST (test_fast_from_the_start)
+{
+  static uint8_t img[W * H];
+  ct_klt *klt = new_klt ();
+  for (int t = 0; t <= 3; t++) {
+    shift s = { -24.0f * t, 0 };
+    render (img, W, warp_shift, &s);
+    process (klt, img, W);
+    if (t > 0)
+      ck_assert_int_ge (followed_at (klt, -24.0f), 300);
+  }
+  ct_klt_free (klt);
+}
+END_TEST
+
+/* A camera shake: 14 px right, then back, every frame. Sought along its
+ * last motion, every feature would be 28 px off (docs/evaluation.md,
+ * "Tried and not kept"); sought from where it was, it is 14 px off. */
+START_TEST (test_shake)
+{
+  static uint8_t img[W * H];
+  ct_klt *klt = new_klt ();
+  for (int t = 0; t <= 6; t++) {
+    shift s = { 14.0f * (float) (t % 2), 0 };
+    render (img, W, warp_shift, &s);
+    process (klt, img, W);
+    if (t > 0)
+      ck_assert_int_ge (followed_at (klt, t % 2 ? 14.0f : -14.0f), 300);
+  }
+  ct_klt_free (klt);
+}
+END_TEST
+
 START_TEST (test_out_of_bounds)
 {
   static uint8_t img[W * H];
@@ -407,6 +458,8 @@ klt_suite (void)
   tcase_add_test (motion, test_global_level_wide);
   tcase_add_test (motion, test_rotation);
   tcase_add_test (motion, test_ids_stable);
+  tcase_add_test (motion, test_fast_from_the_start);
+  tcase_add_test (motion, test_shake);
   suite_add_tcase (s, motion);
   TCase *status = tcase_create ("status");
   tcase_add_test (status, test_out_of_bounds);
