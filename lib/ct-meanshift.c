@@ -71,10 +71,10 @@ row_run (const ellipse *e, float ny, int *xa, int *xb)
  * near walker's box has ten times as many, and reading them all was a
  * fifth of the frame's time. The grid is the image's, so that every
  * position of the search reads pixels of the same lattice. */
-static int
-grid_step (const ellipse *e)
+int
+ct_box_grid_step (ct_box b)
 {
-  float step = sqrtf (3.14159265f * e->ax * e->ay / CT_SEARCH_SAMPLES);
+  float step = sqrtf (3.14159265f * (b.w / 2) * (b.h / 2) / CT_SEARCH_SAMPLES);
   return step < 2.0f ? 1 : (int) step;
 }
 
@@ -92,7 +92,7 @@ ct_box_histogram (const ct_binmap *map, ct_box b, float *hist)
     return 0.0f;
   float cx = e.cx, cy = e.cy, ax = e.ax, ay = e.ay;
   float total = 0.0f;
-  int step = grid_step (&e);
+  int step = ct_box_grid_step (b);
   for (int y = grid_first (e.y0, step); y <= e.y1; y += step) {
     const uint16_t *row = map->bins + (size_t) y * map->width;
     float ny = (y - cy) / ay;
@@ -188,7 +188,7 @@ shift_once (const ct_binmap *map, ct_box b, const float *model,
   ellipse e = ellipse_of (map, b);
   float cy = e.cy, ay = e.ay;
   double sx = 0.0, sy = 0.0, sw = 0.0;
-  int step = grid_step (&e);
+  int step = ct_box_grid_step (b);
   for (int y = grid_first (e.y0, step); y <= e.y1; y += step) {
     const uint16_t *row = map->bins + (size_t) y * map->width;
     float ny = (y - cy) / ay;

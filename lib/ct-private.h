@@ -172,6 +172,11 @@ void ct_box_model (const ct_binmap *map, ct_box b, float margin, float *model,
  * (ct-meanshift.c says why). */
 float ct_box_histogram (const ct_binmap *map, ct_box b, float *hist);
 
+/* The grid ct_box_histogram reads b's ellipse on: every step-th pixel of
+ * every step-th row, the step leaving about CT_SEARCH_SAMPLES of its
+ * pixels; 1 (every pixel) under four times that. */
+int ct_box_grid_step (ct_box b);
+
 /* The normalised histogram of the ring between b and b grown by margin on
  * every side, every pixel counted alike: the background of ct_box_model. */
 void ct_ring_histogram (const ct_binmap *map, ct_box b, float margin,

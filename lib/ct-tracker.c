@@ -51,7 +51,7 @@ struct ct_tracker {
   int n_workers;
 
   /* Per-frame scratch, sized at creation. */
-  ct_box *regions;
+  ct_klt_region *regions;
   ct_box *boxes;        /* every slot's box before this frame's step */
   int *stepped;         /* the slots stepped in parallel this frame */
   float *motion_scratch; /* 4 * max_features: ct_camera_motion's */
@@ -668,7 +668,10 @@ process_frame (ct_tracker *t, const ct_frame *colour,
     t->boxes[i] = tg->box;
     if (tg->phase == CT_TARGET_FREE)
       continue;
-    t->regions[n_regions++] = ct_box_grow (tg->box, margin);
+    /* A box the colour search reads on a grid has corners to spare: its
+     * new ones are sought on level 1, for a quarter of the cost. */
+    t->regions[n_regions++] = (ct_klt_region) {
+      ct_box_grow (tg->box, margin), ct_box_grid_step (tg->box) > 1 };
   }
   if (n_regions == 0) {
     /* Nothing to follow: the next target starts from a fresh detection. */

@@ -390,13 +390,52 @@ START_TEST (test_regions_limit_detection)
   render (img, W, warp_shift, &s);
   ct_klt *klt = new_klt ();
   ct_box r[2] = { { 10, 10, 60, 40 }, { 200, 150, 50, 50 } };
+  ct_klt_region regions[2] = { { r[0], 0 }, { r[1], 0 } };
   ct_gray_view v = { img, W, H, W };
-  ck_assert_int_eq (ct_klt_process (klt, &v, r, 2, NULL), CT_OK);
+  ck_assert_int_eq (ct_klt_process (klt, &v, regions, 2, NULL), CT_OK);
   int n;
   const ct_klt_feature *f = ct_klt_features (klt, &n);
   ck_assert_int_gt (n, 10);
   for (int i = 0; i < n; i++)
     ck_assert (ct_box_inside_any (r, 2, f[i].x, f[i].y));
+  ct_klt_free (klt);
+}
+END_TEST
+
+START_TEST (test_regions_on_level_one)
+{
+  /* Corners found on half the resolution lie in their regions, keep
+   * min_distance on the frame, and are followed as well as the frame's own:
+   * the next frame moves by (2.3, -1.7) px. A level above the pyramid's is
+   * taken as its top. */
+  static uint8_t a[W * H], b[W * H];
+  shift s0 = { 0, 0 }, s1 = { 2.3f, -1.7f };
+  render (a, W, warp_shift, &s0);
+  render (b, W, warp_shift, &s1);
+  ct_klt *klt = new_klt ();
+  ct_box r[2] = { { 20, 20, 120, 100 }, { 171, 101, 129, 119 } };
+  ct_klt_region regions[2] = { { r[0], 1 }, { r[1], 9 } };
+  ct_gray_view va = { a, W, H, W }, vb = { b, W, H, W };
+  ck_assert_int_eq (ct_klt_process (klt, &va, regions, 2, NULL), CT_OK);
+  int n;
+  const ct_klt_feature *f = ct_klt_features (klt, &n);
+  ck_assert_int_gt (n, 20);
+  for (int i = 0; i < n; i++) {
+    ck_assert (ct_box_inside_any (r, 2, f[i].x, f[i].y));
+    for (int j = 0; j < i; j++)
+      ck_assert_float_ge (hypotf (f[i].x - f[j].x, f[i].y - f[j].y), 5.0f);
+  }
+  int detected = n;
+  ck_assert_int_eq (ct_klt_process (klt, &vb, regions, 2, NULL), CT_OK);
+  f = ct_klt_features (klt, &n);
+  int tracked = 0, close = 0;
+  for (int i = 0; i < n; i++)
+    if (f[i].status == CT_FEATURE_TRACKED) {
+      tracked++;
+      close += fabsf (f[i].dx - 2.3f) < 0.1f && fabsf (f[i].dy + 1.7f) < 0.1f;
+    }
+  ck_assert_int_ge (10 * tracked, 9 * detected);
+  ck_assert_int_ge (10 * close, 9 * tracked);
   ct_klt_free (klt);
 }
 END_TEST
@@ -468,6 +507,7 @@ klt_suite (void)
   TCase *input = tcase_create ("input");
   tcase_add_test (input, test_stride_equals_packed);
   tcase_add_test (input, test_regions_limit_detection);
+  tcase_add_test (input, test_regions_on_level_one);
   tcase_add_test (input, test_invalid_input);
   suite_add_tcase (s, input);
   return s;

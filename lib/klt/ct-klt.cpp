@@ -15,6 +15,13 @@
 
 #include "ct-error-private.h"
 
+/* A region of ct_klt_process in whole pixels of the frame, and the level it
+ * is searched on. */
+struct search_roi {
+  cv::Rect rect;
+  int level;
+};
+
 struct ct_klt {
   ct_klt_params params;
   cv::Size win;
@@ -25,8 +32,8 @@ struct ct_klt {
   /* Kept across frames and swapped, so that steady state allocates nothing:
    * OpenCV reuses a pyramid level whose size and type already match. */
   std::vector<cv::Mat> pyr_prev, pyr_cur;
-  cv::Mat mask;
-  std::vector<cv::Rect> rois;
+  cv::Mat mask, level_mask;
+  std::vector<search_roi> rois;
   std::vector<cv::Point2f> prev_pts, next_pts, back_pts, corners;
   std::vector<uchar> status, back_status;
   std::vector<float> residual, back_residual;
@@ -225,30 +232,33 @@ track (ct_klt *klt)
 /* Marks where new corners may appear: the regions (or the whole frame), less
  * a disc of min_distance around every live feature. */
 static void
-build_mask (ct_klt *klt, const ct_box *regions, int n_regions)
+build_mask (ct_klt *klt, const ct_klt_region *regions, int n_regions)
 {
-  std::vector<cv::Rect> &rois = klt->rois;
+  std::vector<search_roi> &rois = klt->rois;
   cv::Rect frame (0, 0, klt->width, klt->height);
+  /* With derivatives, the pyramid holds an image and its gradients a level. */
+  int top = (int) klt->pyr_cur.size () / 2 - 1;
   rois.clear ();
   if (regions == NULL) {
-    rois.push_back (frame);
+    rois.push_back ({ frame, 0 });
   } else {
     for (int i = 0; i < n_regions; i++) {
-      const ct_box &b = regions[i];
+      const ct_box &b = regions[i].box;
       if (!(std::isfinite (b.x) && std::isfinite (b.y) && std::isfinite (b.w)
               && std::isfinite (b.h)))
         continue;
       int x0 = (int) std::floor (b.x), y0 = (int) std::floor (b.y);
       int x1 = (int) std::ceil (b.x + b.w), y1 = (int) std::ceil (b.y + b.h);
       cv::Rect r = cv::Rect (x0, y0, x1 - x0, y1 - y0) & frame;
+      int level = std::max (0, std::min (regions[i].level, top));
       if (r.area () > 0)
-        rois.push_back (r);
+        rois.push_back ({ r, level });
     }
   }
   klt->mask.create (klt->height, klt->width, CV_8UC1);
   klt->mask.setTo (0);
-  for (const cv::Rect &r : rois)
-    klt->mask (r).setTo (255);
+  for (const search_roi &r : rois)
+    klt->mask (r.rect).setTo (255);
   int radius = (int) std::ceil (klt->params.min_distance);
   if (radius > 0)
     for (const ct_klt_feature &f : klt->out)
@@ -257,8 +267,31 @@ build_mask (ct_klt *klt, const ct_box *regions, int n_regions)
                 (int) std::lround (f.y)), radius, cv::Scalar (0), -1);
 }
 
+/* The part of pyramid level `level` that covers rect, and the frame's mask
+ * read at the first frame pixel each of its pixels covers. */
+static cv::Rect
+mask_on_level (ct_klt *klt, const cv::Rect &rect, int level, cv::Mat &mask)
+{
+  const cv::Mat &img = klt->pyr_cur[2 * level];
+  int s = 1 << level;
+  cv::Rect r = cv::Rect (rect.x / s, rect.y / s,
+      (rect.x + rect.width + s - 1) / s - rect.x / s,
+      (rect.y + rect.height + s - 1) / s - rect.y / s)
+      & cv::Rect (0, 0, img.cols, img.rows);
+  mask.create (r.height, r.width, CV_8UC1);
+  for (int y = 0; y < r.height; y++) {
+    int fy = std::min ((r.y + y) * s, klt->height - 1);
+    const uchar *src = klt->mask.ptr<uchar> (fy);
+    uchar *dst = mask.ptr<uchar> (y);
+    for (int x = 0; x < r.width; x++)
+      dst[x] = src[std::min ((r.x + x) * s, klt->width - 1)];
+  }
+  return r;
+}
+
 static void
-detect (ct_klt *klt, const cv::Mat &img, const ct_box *regions, int n_regions)
+detect (ct_klt *klt, const cv::Mat &img, const ct_klt_region *regions,
+    int n_regions)
 {
   const ct_klt_params &p = klt->params;
   int alive = 0;
@@ -268,22 +301,35 @@ detect (ct_klt *klt, const cv::Mat &img, const ct_box *regions, int n_regions)
   if (budget <= 0)
     return;
 
-  const std::vector<cv::Rect> &rois = klt->rois;
+  const std::vector<search_roi> &rois = klt->rois;
   build_mask (klt, regions, n_regions);
+  int radius = (int) std::ceil (p.min_distance);
   for (size_t r = 0; r < rois.size () && budget > 0; r++) {
     /* Share what is left among the regions still to search. */
     int want = (int) ((budget + (rois.size () - r) - 1) / (rois.size () - r));
-    const cv::Rect &roi = rois[r];
-    if (roi.width < 3 || roi.height < 3)
-      continue;
-    cv::goodFeaturesToTrack (img (roi), klt->corners, want, p.quality_level,
-        p.min_distance, klt->mask (roi), 3, false, 0.04);
-    int radius = (int) std::ceil (p.min_distance);
+    int level = rois[r].level, s = 1 << level;
+    cv::Rect roi = rois[r].rect;
+    if (level == 0) {
+      if (roi.width < 3 || roi.height < 3)
+        continue;
+      cv::goodFeaturesToTrack (img (roi), klt->corners, want,
+          p.quality_level, p.min_distance, klt->mask (roi), 3, false, 0.04);
+    } else {
+      roi = mask_on_level (klt, roi, level, klt->level_mask);
+      if (roi.width < 3 || roi.height < 3)
+        continue;
+      cv::goodFeaturesToTrack (klt->pyr_cur[2 * level] (roi), klt->corners,
+          want, p.quality_level, p.min_distance / s, klt->level_mask, 3,
+          false, 0.04);
+    }
     for (const cv::Point2f &c : klt->corners) {
       ct_klt_feature f;
+      /* Pixel x of level l covers pixels s x .. s x + s - 1 of the frame. */
+      f.x = (c.x + (float) roi.x) * (float) s + (float) (s - 1) / 2.0f;
+      f.y = (c.y + (float) roi.y) * (float) s + (float) (s - 1) / 2.0f;
+      if (f.x > (float) (klt->width - 1) || f.y > (float) (klt->height - 1))
+        continue;
       f.id = klt->next_id++;
-      f.x = c.x + (float) roi.x;
-      f.y = c.y + (float) roi.y;
       f.dx = f.dy = 0.0f;
       f.status = CT_FEATURE_NEW;
       f.reason = CT_LOST_NONE;
@@ -299,7 +345,7 @@ detect (ct_klt *klt, const cv::Mat &img, const ct_box *regions, int n_regions)
 
 extern "C" ct_status
 ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
-    const ct_box *regions, int n_regions, ct_error *err)
+    const ct_klt_region *regions, int n_regions, ct_error *err)
 {
   if (klt == NULL || frame == NULL)
     return ct_error_set (err, CT_ERR_INVALID, "klt: NULL context or frame");

@@ -62,6 +62,18 @@ typedef struct {
   ct_lost_reason reason;
 } ct_klt_feature;
 
+/* Where ct_klt_process may detect new corners. */
+typedef struct {
+  ct_box box;   /* clipped to the frame */
+  int level;    /* the pyramid level searched, 0 (the frame itself) to
+                 * pyramid_levels (fewer when the frame is too small for
+                 * them): a corner found on level l is as good a feature to
+                 * track, and scoring the region costs 4^l times less, so a
+                 * large region may be searched on level 1. min_distance is
+                 * divided by 2^l there, so that it still holds on the
+                 * frame. */
+} ct_klt_region;
+
 typedef struct ct_klt ct_klt;
 
 /* Fills p with the defaults documented above. */
@@ -81,11 +93,12 @@ void ct_klt_reset (ct_klt *klt);
 
 /* Tracks the previous frame's live features into frame, then tops up with new
  * corners at least min_distance from the live ones. When regions is not NULL,
- * new corners are searched only inside those n_regions boxes (clipped to the
- * frame), so detection cost follows the targets; n_regions may then be 0.
- * frame is borrowed for the call only. A change of frame size resets. */
+ * new corners are searched only inside those n_regions regions, so detection
+ * cost follows the targets; n_regions may then be 0. NULL searches the whole
+ * frame on level 0. frame is borrowed for the call only. A change of frame
+ * size resets. */
 ct_status ct_klt_process (ct_klt *klt, const ct_gray_view *frame,
-    const ct_box *regions, int n_regions, ct_error *err);
+    const ct_klt_region *regions, int n_regions, ct_error *err);
 
 /* The whole image's motion between the last two frames, px: the phase
  * correlation (Kuglin and Hines, 1975) of pyramid level
