@@ -46,6 +46,22 @@ START_TEST (test_translation)
 }
 END_TEST
 
+START_TEST (test_large_translation)
+{
+  /* A box this large (ellipse over 4 x 6400 px) seeks its new corners on
+   * pyramid level 1 (lib/ct-tracker.c); its corners alone, without the
+   * colour search, must follow it as a small box's do. */
+  scene *s = scene_new (640, 480, 7);
+  scene_object o = { 200, 240, 1.5f, 0.3f, 240, 200, 1.0f, 0.0f, 11 };
+  scene_add_object (s, &o);
+  ct_params p = paper_filter ();
+  scene_result r = run_one (s, &p, 100, "large translation");
+  ck_assert_int_eq (r.frames_listed, 100);
+  ck_assert_double_le (r.mean_error, 2.0);
+  scene_free (s);
+}
+END_TEST
+
 START_TEST (test_scale_2x)
 {
   scene *s = scene_single (0.0f, 0.0f, powf (2.0f, 1.0f / 99.0f), 0.0f, 0.0f);
@@ -234,6 +250,7 @@ scenes_suite (void)
   TCase *motion = tcase_create ("motion");
   tcase_set_timeout (motion, 120);
   tcase_add_test (motion, test_translation);
+  tcase_add_test (motion, test_large_translation);
   tcase_add_test (motion, test_scale_2x);
   tcase_add_test (motion, test_rotation_90);
   tcase_add_test (motion, test_camera_shake);
