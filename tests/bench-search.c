@@ -1,8 +1,10 @@
-/* The box search's cost per box size, from a Crossing pedestrian to a
- * walker near ADL-Rundle-6's camera: one mean-shift step (the box's
- * histogram, the shift, the histogram where it ends) and one model update
- * (the box and its ring), on a map of 10x10 patches of colour. The figures
- * behind docs/evaluation.md's "box search" section.
+/* The colour cue's cost on a map of 10x10 patches of colour. The box
+ * search's per box size, from a Crossing pedestrian to a walker near
+ * ADL-Rundle-6's camera: one mean-shift step (the box's histogram, the
+ * shift, the histogram where it ends) and one model update (the box and its
+ * ring). And eq. 3's patch coefficient per patch radius (6 is the default),
+ * which every particle's corner pays. The figures behind docs/evaluation.md's
+ * "box search" and "eq. 3" sections.
  * Usage: bench-search [calls]   (default 4000 per size and round) */
 #include <stdio.h>
 #include <stdlib.h>
@@ -71,6 +73,25 @@ main (int argc, char **argv)
     }
     printf ("| %gx%g | %.2f | %.2f |\n", sizes[k][0], sizes[k][1], step,
         update);
+  }
+
+  static ct_hist_scratch hs;
+  printf ("\n| patch radius | eq. 3 coefficient, us |\n|---|---|\n");
+  const float radii[] = { 3, 6, 12, 24 };
+  for (size_t k = 0; k < sizeof radii / sizeof radii[0]; k++) {
+    ct_patch_histogram (&m, 600.3f, 200.7f, radii[k], model);
+    double best = 1e30, sink = 0.0;
+    for (int r = 0; r < 3; r++) {
+      double t0 = now_us ();
+      /* 50 calls a call of the box's: a patch is far smaller. */
+      for (int i = 0; i < 50 * calls; i++)
+        sink += ct_patch_bhattacharyya (&m, 600.3f + (float) (i % 7) * 0.3f,
+            200.7f + (float) (i % 5) * 0.2f, radii[k], model, &hs);
+      double t1 = now_us ();
+      if ((t1 - t0) / (50.0 * calls) < best)
+        best = (t1 - t0) / (50.0 * calls);
+    }
+    printf ("| %g | %.3f |%s\n", radii[k], best, sink < 0.0 ? " " : "");
   }
   return 0;
 }
