@@ -668,8 +668,9 @@ process_frame (ct_tracker *t, const ct_frame *colour,
     t->boxes[i] = tg->box;
     if (tg->phase == CT_TARGET_FREE)
       continue;
-    /* A box the colour search reads on a grid has corners to spare: its
-     * new ones are sought on level 1, for a quarter of the cost. */
+    /* A box the colour search reads on a grid holds, at half the
+     * resolution, more corners than its share of the budget: its new ones
+     * are sought on level 1, for a quarter of the cost. */
     t->regions[n_regions++] = (ct_klt_region) {
       ct_box_grow (tg->box, margin), ct_box_grid_step (tg->box) > 1 };
   }

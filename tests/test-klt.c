@@ -71,12 +71,19 @@ process (ct_klt *klt, const uint8_t *img, int stride)
       err.message);
 }
 
-START_TEST (test_subpixel_shift)
+/* Two frames of the texture moving by (2.3, -1.7) px. */
+static void
+render_step (uint8_t *a, uint8_t *b)
 {
-  static uint8_t a[W * H], b[W * H];
   shift s0 = { 0, 0 }, s1 = { 2.3f, -1.7f };
   render (a, W, warp_shift, &s0);
   render (b, W, warp_shift, &s1);
+}
+
+START_TEST (test_subpixel_shift)
+{
+  static uint8_t a[W * H], b[W * H];
+  render_step (a, b);
   ct_klt *klt = new_klt ();
   process (klt, a, W);
   process (klt, b, W);
@@ -409,9 +416,7 @@ START_TEST (test_regions_on_level_one)
    * the next frame moves by (2.3, -1.7) px. A level above the pyramid's is
    * taken as its top. */
   static uint8_t a[W * H], b[W * H];
-  shift s0 = { 0, 0 }, s1 = { 2.3f, -1.7f };
-  render (a, W, warp_shift, &s0);
-  render (b, W, warp_shift, &s1);
+  render_step (a, b);
   ct_klt *klt = new_klt ();
   ct_box r[2] = { { 20, 20, 120, 100 }, { 171, 101, 129, 119 } };
   ct_klt_region regions[2] = { { r[0], 1 }, { r[1], 9 } };

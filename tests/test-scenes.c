@@ -35,14 +35,22 @@ run_one (scene *s, const ct_params *p, int frames, const char *what)
   return r[0];
 }
 
-START_TEST (test_translation)
+/* Listed on each of 100 frames, its centre within 2 px on average; frees
+ * s. */
+static void
+assert_follows (scene *s, const ct_params *p, const char *what)
 {
-  scene *s = scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f);
-  ct_params p = defaults ();
-  scene_result r = run_one (s, &p, 100, "translation");
+  scene_result r = run_one (s, p, 100, what);
   ck_assert_int_eq (r.frames_listed, 100);
   ck_assert_double_le (r.mean_error, 2.0);
   scene_free (s);
+}
+
+START_TEST (test_translation)
+{
+  ct_params p = defaults ();
+  assert_follows (scene_single (1.5f, 0.3f, 1.0f, 0.0f, 0.0f), &p,
+      "translation");
 }
 END_TEST
 
@@ -55,10 +63,7 @@ START_TEST (test_large_translation)
   scene_object o = { 200, 240, 1.5f, 0.3f, 240, 200, 1.0f, 0.0f, 11 };
   scene_add_object (s, &o);
   ct_params p = paper_filter ();
-  scene_result r = run_one (s, &p, 100, "large translation");
-  ck_assert_int_eq (r.frames_listed, 100);
-  ck_assert_double_le (r.mean_error, 2.0);
-  scene_free (s);
+  assert_follows (s, &p, "large translation");
 }
 END_TEST
 

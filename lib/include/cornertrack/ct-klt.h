@@ -66,8 +66,9 @@ typedef struct {
 typedef struct {
   ct_box box;   /* clipped to the frame */
   int level;    /* the pyramid level searched, 0 (the frame itself) to
-                 * pyramid_levels (fewer when the frame is too small for
-                 * them): a corner found on level l is as good a feature to
+                 * pyramid_levels, or fewer when the frame is too small for
+                 * them (a level outside is taken as the nearest one there
+                 * is): a corner found on level l is as good a feature to
                  * track, and scoring the region costs 4^l times less, so a
                  * large region may be searched on level 1. min_distance is
                  * divided by 2^l there, so that it still holds on the
