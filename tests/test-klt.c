@@ -212,16 +212,16 @@ START_TEST (test_rotation)
 }
 END_TEST
 
-/* Features tracked at the last frame whose motion is within 0.5 px of
- * (vx, 0). */
+/* Features tracked at the last frame whose motion is within tol px of
+ * (vx, vy); an infinite tol counts every tracked one. */
 static int
-followed_at (ct_klt *klt, float vx)
+followed_within (ct_klt *klt, float vx, float vy, float tol)
 {
   int n, k = 0;
   const ct_klt_feature *f = ct_klt_features (klt, &n);
   for (int i = 0; i < n; i++)
     if (f[i].status == CT_FEATURE_TRACKED
-        && hypotf (f[i].dx - vx, f[i].dy) < 0.5f)
+        && hypotf (f[i].dx - vx, f[i].dy - vy) < tol)
       k++;
   return k;
 }
@@ -239,7 +239,7 @@ START_TEST (test_fast_from_the_start)
     render (img, W, warp_shift, &s);
     process (klt, img, W);
     if (t > 0)
-      ck_assert_int_ge (followed_at (klt, -24.0f), 300);
+      ck_assert_int_ge (followed_within (klt, -24.0f, 0.0f, 0.5f), 300);
   }
   ct_klt_free (klt);
 }
@@ -257,7 +257,8 @@ START_TEST (test_shake)
     render (img, W, warp_shift, &s);
     process (klt, img, W);
     if (t > 0)
-      ck_assert_int_ge (followed_at (klt, t % 2 ? 14.0f : -14.0f), 300);
+      ck_assert_int_ge (followed_within (klt, t % 2 ? 14.0f : -14.0f, 0.0f,
+              0.5f), 300);
   }
   ct_klt_free (klt);
 }
@@ -432,13 +433,8 @@ START_TEST (test_regions_on_level_one)
   }
   int detected = n;
   ck_assert_int_eq (ct_klt_process (klt, &vb, regions, 2, NULL), CT_OK);
-  f = ct_klt_features (klt, &n);
-  int tracked = 0, close = 0;
-  for (int i = 0; i < n; i++)
-    if (f[i].status == CT_FEATURE_TRACKED) {
-      tracked++;
-      close += fabsf (f[i].dx - 2.3f) < 0.1f && fabsf (f[i].dy + 1.7f) < 0.1f;
-    }
+  int tracked = followed_within (klt, 2.3f, -1.7f, INFINITY);
+  int close = followed_within (klt, 2.3f, -1.7f, 0.1f);
   ck_assert_int_ge (10 * tracked, 9 * detected);
   ck_assert_int_ge (10 * close, 9 * tracked);
   ct_klt_free (klt);

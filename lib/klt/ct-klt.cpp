@@ -309,19 +309,18 @@ detect (ct_klt *klt, const cv::Mat &img, const ct_klt_region *regions,
     int want = (int) ((budget + (rois.size () - r) - 1) / (rois.size () - r));
     int level = rois[r].level, s = 1 << level;
     cv::Rect roi = rois[r].rect;
+    cv::Mat mask;   /* a header: level 0 reads the frame's mask in place */
     if (level == 0) {
-      if (roi.width < 3 || roi.height < 3)
-        continue;
-      cv::goodFeaturesToTrack (img (roi), klt->corners, want,
-          p.quality_level, p.min_distance, klt->mask (roi), 3, false, 0.04);
+      mask = klt->mask (roi);
     } else {
       roi = mask_on_level (klt, roi, level, klt->level_mask);
-      if (roi.width < 3 || roi.height < 3)
-        continue;
-      cv::goodFeaturesToTrack (klt->pyr_cur[2 * level] (roi), klt->corners,
-          want, p.quality_level, p.min_distance / s, klt->level_mask, 3,
-          false, 0.04);
+      mask = klt->level_mask;
     }
+    if (roi.width < 3 || roi.height < 3)
+      continue;
+    const cv::Mat &src = level == 0 ? img : klt->pyr_cur[2 * level];
+    cv::goodFeaturesToTrack (src (roi), klt->corners, want, p.quality_level,
+        p.min_distance / s, mask, 3, false, 0.04);
     for (const cv::Point2f &c : klt->corners) {
       ct_klt_feature f;
       /* Pixel x of level l covers pixels s x .. s x + s - 1 of the frame. */
