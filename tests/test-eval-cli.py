@@ -180,6 +180,21 @@ if not rows or min(int(r[0]) for r in rows) < 80 \
     print("FAIL: detect rows", rows[:3])
 else:
     print(f"ok: {len(rows)} rows from the detector's tracks, frames 80-120")
+# The detector and the tracker run on threads of their own (a queue before
+# each): the rows must not depend on how the threads were scheduled.
+runs = []
+for k in range(2):
+    again = os.path.join(work, f"detect-{k}.txt")
+    rc, text = run("--input", clip, "--output", again, "--detect", "--to",
+                   "60", "--detect-prop", "min-area=150")
+    expect(f"--detect run {k + 1}", rc, text, lambda c: c == 0, "frames 60")
+    runs.append(open(again, "rb").read() if rc == 0 else b"")
+if not runs[0] or runs[1] != runs[0]:
+    failures.append("detect twice")
+    print("FAIL: two --detect runs give different rows")
+else:
+    rows_alike = runs[0].count(b"\n")
+    print(f"ok: {rows_alike} rows alike in two --detect runs")
 rc, text = run("--input", clip, "--output", path, "--detect-prop",
                "min-area=150", "--init", mot)
 expect("--detect-prop without --detect", rc, text, lambda c: c > 0,

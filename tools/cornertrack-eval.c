@@ -369,8 +369,8 @@ add_sink (GstBin * bin, GstElement * tracker, const gchar * video,
 }
 
 /* source ! decodebin (or the decoder add_source chose) ! videoconvert !
- * [cornertrackdetect !] cornertrack ! sink, built from objects so that no
- * path is ever parsed as a pipeline description. */
+ * queue ! [cornertrackdetect ! queue !] cornertrack ! sink, built from
+ * objects so that no path is ever parsed as a pipeline description. */
 static gboolean
 build_pipeline (eval * ev, const gchar * input, int first,
     gboolean detect, const gchar * video, GError ** error)
@@ -399,20 +399,28 @@ build_pipeline (eval * ev, const gchar * input, int first,
     g_signal_connect (decode, "pad-added", G_CALLBACK (on_decoded_pad),
         convert);
   }
+  /* A queue before each stage gives it a thread of its own: decoding, the
+   * detector and the tracker then overlap, as in a pipeline written with
+   * queues by hand. The queues never drop (not leaky). */
+  GstElement *last = append (bin, convert, "queue", error);
+  if (last == NULL)
+    return FALSE;
   if (detect) {
     ev->detector = make ("cornertrackdetect", error);
     if (ev->detector == NULL)
       return FALSE;
     gst_bin_add (bin, gst_object_ref (ev->detector));
-    gst_element_link (convert, ev->detector);
-    convert = ev->detector;
+    gst_element_link (last, ev->detector);
+    last = append (bin, ev->detector, "queue", error);
+    if (last == NULL)
+      return FALSE;
   }
   ev->tracker = make ("cornertrack", error);
   if (ev->tracker == NULL)
     return FALSE;
   /* The eval keeps its own reference, as gst_bin_get_by_name would. */
   gst_bin_add (bin, gst_object_ref (ev->tracker));
-  gst_element_link (convert, ev->tracker);
+  gst_element_link (last, ev->tracker);
   if (detect)
     g_object_set (ev->tracker, "detections", "motion", NULL);
   return add_sink (bin, ev->tracker, video, error);
