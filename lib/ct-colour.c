@@ -69,25 +69,33 @@ ct_bhattacharyya (const float *p, const float *q)
   return rho;
 }
 
+void
+ct_hist_sqrt (float *hist)
+{
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    hist[u] = sqrtf (hist[u]);
+}
+
 double
 ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
-    const float *ref, ct_hist_scratch *s)
+    const float *sqrt_ref, ct_hist_scratch *s)
 {
   s->n_touched = 0;
   float total = accumulate (map, cx, cy, h, s->dense, s);
-  double rho = 0.0;
+  /* sum_u sqrt (p_u / total) sqrt (q_u): one root a bin, the reference's
+   * taken once a frame, and the normalisation once a patch. */
+  float rho = 0.0f;
   for (int i = 0; i < s->n_touched; i++) {
     uint16_t u = s->touched[i];
-    if (total > 0.0f)
-      rho += sqrt ((double) s->dense[u] / total * ref[u]);
+    rho += sqrtf (s->dense[u]) * sqrt_ref[u];
     s->dense[u] = 0.0f;
   }
-  return rho;
+  return total > 0.0f ? rho / sqrtf (total) : 0.0;
 }
 
 double
 ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
-    const bool *visible, int n, float h, const float *refs,
+    const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible)
 {
   double sum = 0.0;
@@ -96,7 +104,7 @@ ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     if (!visible[i])
       continue;
     sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h,
-        refs + (size_t) i * CT_HIST_BINS, scratch);
+        sqrt_refs + (size_t) i * CT_HIST_BINS, scratch);
     count++;
   }
   if (n_visible != NULL)

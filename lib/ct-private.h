@@ -140,10 +140,14 @@ ct_epanechnikov (float r2)
 void ct_patch_histogram (const ct_binmap *map, float cx, float cy, float h,
     float *out);
 
-/* Bhattacharyya coefficient between the patch at (cx, cy) and the dense
- * reference ref[512], using scratch (left zeroed). */
+/* Bhattacharyya coefficient between the patch at (cx, cy) and a reference
+ * given as the square roots of its 512 bins (ct_hist_sqrt), using scratch
+ * (left zeroed). */
 double ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy,
-    float h, const float *ref, ct_hist_scratch *scratch);
+    float h, const float *sqrt_ref, ct_hist_scratch *scratch);
+
+/* Replaces each of the 512 bins of hist by its square root. */
+void ct_hist_sqrt (float *hist);
 
 /* Divides the 512 bins of hist by total, when total is positive. */
 void ct_hist_normalise (float *hist, float total);
@@ -152,10 +156,11 @@ void ct_hist_normalise (float *hist, float total);
 double ct_bhattacharyya (const float *p, const float *q);
 
 /* Eq. 9: the mean Bhattacharyya coefficient over the visible corners of one
- * particle; refs holds n reference histograms. Returns the count of visible
- * corners in *n_visible; 0 visible gives 0. */
+ * particle; sqrt_refs holds n reference histograms as square roots
+ * (ct_hist_sqrt). Returns the count of visible corners in *n_visible; 0
+ * visible gives 0. */
 double ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
-    const bool *visible, int n, float h, const float *refs,
+    const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible);
 
 /* ---- box-level colour search (ct-meanshift.c) ---- */
@@ -332,7 +337,8 @@ typedef struct {
   bool *followed;    /* n_corners scratch: moved by KLT this frame */
 
   /* Appearance. */
-  float *ref;        /* n_corners * 512: H*_{k-1}, colour reference */
+  float *ref;        /* n_corners * 512: H*_{k-1}, colour reference, as
+                      * the square roots of its bins (ct_hist_sqrt) */
   float *model;      /* 512: the whole box's colour, for the box search */
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
   ct_keymodel keys;  /* its first box's keypoints (keypoint_recovery) */

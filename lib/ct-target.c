@@ -78,9 +78,11 @@ update_reference (ct_target *tg, const ct_observation *obs, int n, float h)
 {
   for (int i = 0; i < n; i++)
     if (tg->phase != CT_TARGET_ACTIVE
-        || tg->proposal[i].mode != CT_MODE_OCCLUDED)
-      ct_patch_histogram (obs->map, tg->est[i].x, tg->est[i].y, h,
-          tg->ref + (size_t) i * CT_HIST_BINS);
+        || tg->proposal[i].mode != CT_MODE_OCCLUDED) {
+      float *ref = tg->ref + (size_t) i * CT_HIST_BINS;
+      ct_patch_histogram (obs->map, tg->est[i].x, tg->est[i].y, h, ref);
+      ct_hist_sqrt (ref);
+    }
 }
 
 /* The corners drawn from the box less half a KLT window (at most 15% of a

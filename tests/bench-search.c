@@ -80,6 +80,7 @@ main (int argc, char **argv)
   const float radii[] = { 3, 6, 12, 24 };
   for (size_t k = 0; k < sizeof radii / sizeof radii[0]; k++) {
     ct_patch_histogram (&m, 600.3f, 200.7f, radii[k], model);
+    ct_hist_sqrt (model);
     double best = 1e30;
     for (int r = 0; r < 3; r++) {
       double t0 = now_us ();

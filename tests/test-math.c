@@ -125,6 +125,7 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
     float h = (float) (1.0 + ct_rng_uniform (&r) * 8);
     ct_patch_histogram (&m, cx, cy, h, hist);
     double want = ct_bhattacharyya (hist, ref);
+    ct_hist_sqrt (ref);
     double got = ct_patch_bhattacharyya (&m, cx, cy, h, ref, &scratch);
     ck_assert_double_eq_tol (got, want, 1e-5);
   }
@@ -146,8 +147,10 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
   for (int u = 0; u < CT_HIST_BINS; u++)
     present += hist[u] > 0.0f;
   ck_assert_int_eq (present, CT_HIST_BINS);
+  double want = ct_bhattacharyya (hist, ref);
+  ct_hist_sqrt (ref);
   ck_assert_double_eq_tol (ct_patch_bhattacharyya (&m, 32.0f, 32.0f, 40.0f,
-          ref, &scratch), ct_bhattacharyya (hist, ref), 1e-5);
+          ref, &scratch), want, 1e-5);
   ck_assert_int_eq (scratch.n_touched, CT_HIST_BINS);
 }
 END_TEST
