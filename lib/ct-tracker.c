@@ -638,8 +638,12 @@ recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
   for (int k = 0; k < nt; k++) {
     int i = (t->search_from + k) % nt;
     ct_target *tg = &t->targets[i];
+    /* A track its detector misses is the detector's to find again (a
+     * matching detection, then re-identification) and is published lost
+     * whatever its filter says: the search serves the tracks the tracker
+     * alone holds. */
     if (tg->phase != CT_TARGET_ACTIVE || tg->state != CT_TRACK_LOST
-        || tg->keys.n_fg < 2)
+        || tg->keys.n_fg < 2 || tg->misses > 0)
       continue;
     st = ct_orb_detect (t->orb, gray, ct_recover_window (tg), &kps, &n, err);
     if (st != CT_OK)

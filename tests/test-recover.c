@@ -165,9 +165,10 @@ render (float ox, float oy)
 }
 
 /* The box of the one track after 12 frames before the jump and `after'
- * frames after it, with or without recovery. */
+ * frames after it, with or without recovery; with `detector', a detector
+ * that sees the object before the jump and nothing after it. */
 static ct_box
-run_jump (int recovery, int after, ct_track_state *state)
+run_jump (int recovery, bool detector, int after, ct_track_state *state)
 {
   ct_params p;
   ct_params_init (&p);
@@ -182,8 +183,11 @@ run_jump (int recovery, int after, ct_track_state *state)
   ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb, NULL, NULL }, { 3 * W, 0, 0 } };
   ct_gray_view g = { gray, W, H, W };
   for (int f = 0; f < 12 + after; f++) {
-    render (f < 12 ? 40.0f + f : 190.0f + f, 60.0f + f);
-    ck_assert_int_eq (ct_tracker_process (t, &fr, &g, NULL), CT_OK);
+    ct_box seen = { f < 12 ? 40.0f + f : 190.0f + f, 60.0f + f, OW, OH };
+    render (seen.x, seen.y);
+    int n_seen = !detector ? -1 : f < 12 ? 1 : 0;
+    ck_assert_int_eq (ct_tracker_process_detections (t, &fr, &g, &seen,
+            n_seen, NULL), CT_OK);
   }
   int n;
   const ct_track *tr = ct_tracker_get_tracks (t, &n);
@@ -200,11 +204,24 @@ START_TEST (test_lost_target_found_again)
   float x = 190.0f + 11 + after, y = 60.0f + 11 + after;
   ct_box truth = { x, y, OW, OH };
   ct_track_state state;
-  ct_box off = run_jump (0, after, &state);
+  ct_box off = run_jump (0, false, after, &state);
   ck_assert_float_lt (ct_box_iou (off, truth), 0.1f);
-  ct_box on = run_jump (1, after, &state);
+  ct_box on = run_jump (1, false, after, &state);
   ck_assert_float_gt (ct_box_iou (on, truth), 0.7f);
   ck_assert_int_eq (state, CT_TRACK_TRACKING);
+}
+END_TEST
+
+/* A track that its detector misses is the detector's to find again: the
+ * keypoint search leaves it where it was lost, and it stays lost. */
+START_TEST (test_missed_track_left_to_the_detector)
+{
+  int after = 8;
+  ct_box truth = { 190.0f + 11 + after, 60.0f + 11 + after, OW, OH };
+  ct_track_state state;
+  ct_box b = run_jump (1, true, after, &state);
+  ck_assert_float_lt (ct_box_iou (b, truth), 0.1f);
+  ck_assert_int_eq (state, CT_TRACK_LOST);
 }
 END_TEST
 
@@ -293,6 +310,7 @@ recover_suite (void)
   TCase *tracker = tcase_create ("tracker");
   tcase_set_timeout (tracker, 60);
   tcase_add_test (tracker, test_lost_target_found_again);
+  tcase_add_test (tracker, test_missed_track_left_to_the_detector);
   tcase_add_test (tracker, test_orb_window_and_arguments);
   tcase_add_test (tracker, test_orb_wide_frame);
   suite_add_tcase (s, tracker);

@@ -100,8 +100,9 @@ typedef struct {
    * in CMT (Nebehay and Pflugfelder, CVPR 2015), within its larger side per
    * frame lost of where it was last tracked; a consensus whose box also
    * matches the colour model by colour_hold moves it there and places its
-   * corners again. One lost target is sought a frame, in turn. 0: a lost
-   * target coasts. Over eight seeds 1 lifts deer from 0.366 to 0.504 and
+   * corners again. One lost target is sought a frame, in turn; a track
+   * its detector misses (ct_tracker_process_detections) is left to the
+   * detector. 0: a lost target coasts. Over eight seeds 1 lifts deer from 0.366 to 0.504 and
    * changes no other sequence (docs/parameters.md). */
   int keypoint_recovery;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
