@@ -102,8 +102,8 @@ typedef struct {
    * matches the colour model by colour_hold moves it there and places its
    * corners again. One lost target is sought a frame, in turn; a track
    * its detector misses (ct_tracker_process_detections) is left to the
-   * detector. 0: a lost target coasts. Over eight seeds 1 lifts deer from 0.366 to 0.504 and
-   * changes no other sequence (docs/parameters.md). */
+   * detector. 0: a lost target coasts. Over eight seeds 1 lifts deer from
+   * 0.366 to 0.504 and changes no other sequence (docs/parameters.md). */
   int keypoint_recovery;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
