@@ -68,6 +68,16 @@ scene_new (int width, int height, uint64_t seed)
   return s;
 }
 
+scene *
+scene_of (int width, int height, uint64_t seed, const scene_object *objects,
+    int n)
+{
+  scene *s = scene_new (width, height, seed);
+  for (int i = 0; i < n; i++)
+    scene_add_object (s, &objects[i]);
+  return s;
+}
+
 void
 scene_free (scene *s)
 {
@@ -320,10 +330,8 @@ scene_single (float vx, float vy, float scale_rate, float rot_rate,
 scene *
 scene_crossing (void)
 {
-  scene *s = scene_new (352, 288, 9);
-  scene_object a = { 76, 130, 1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 21 };
-  scene_object b = { 276, 155, -1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 22 };
-  scene_add_object (s, &a);
-  scene_add_object (s, &b);
-  return s;
+  scene_object o[2] = {
+    { 76, 130, 1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 21 },
+    { 276, 155, -1.5f, 0.0f, 60, 50, 1.0f, 0.0f, 22 } };
+  return scene_of (352, 288, 9, o, 2);
 }

@@ -25,6 +25,9 @@ typedef struct {
 typedef struct scene scene;
 
 scene *scene_new (int width, int height, uint64_t seed);
+/* scene_new with the n objects added in order. */
+scene *scene_of (int width, int height, uint64_t seed,
+    const scene_object *objects, int n);
 void scene_free (scene *s);
 /* Objects are drawn in the order added, later ones in front; returns index. */
 int scene_add_object (scene *s, const scene_object *o);

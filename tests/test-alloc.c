@@ -48,11 +48,10 @@ __wrap__Znwm (size_t n)
 
 START_TEST (test_steady_state_allocates_nothing)
 {
-  scene *s = scene_new (352, 288, 5);
-  scene_object a = { 90, 140, 1.5f, 0.3f, 60, 50, 1.0f, 0.0f, 11 };
-  scene_object b = { 250, 120, -1.0f, 0.5f, 50, 40, 1.0f, 0.0f, 12 };
-  scene_add_object (s, &a);
-  scene_add_object (s, &b);
+  scene_object o[2] = {
+    { 90, 140, 1.5f, 0.3f, 60, 50, 1.0f, 0.0f, 11 },
+    { 250, 120, -1.0f, 0.5f, 50, 40, 1.0f, 0.0f, 12 } };
+  scene *s = scene_of (352, 288, 5, o, 2);
   ct_params p;
   ct_params_init (&p);
   ct_rng rng;

@@ -201,11 +201,10 @@ START_TEST (test_group_blob_moves_no_track)
   /* Two walkers side by side, detected apart, then as one merged blob: the
    * track the blob matches keeps its own box instead of taking the
    * group's. */
-  scene *s = scene_new (352, 288, 5);
-  scene_object a = { 100, 140, 1.0f, 0.0f, 50, 60, 1.0f, 0.0f, 31 };
-  scene_object b = { 156, 140, 1.0f, 0.0f, 50, 60, 1.0f, 0.0f, 32 };
-  scene_add_object (s, &a);
-  scene_add_object (s, &b);
+  scene_object o[2] = {
+    { 100, 140, 1.0f, 0.0f, 50, 60, 1.0f, 0.0f, 31 },
+    { 156, 140, 1.0f, 0.0f, 50, 60, 1.0f, 0.0f, 32 } };
+  scene *s = scene_of (352, 288, 5, o, 2);
   ct_tracker *t = tracker (1);
   for (int f = 0; f < 12; f++) {
     ct_box da = scene_truth (s, 0, f), db = scene_truth (s, 1, f);

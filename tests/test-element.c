@@ -16,11 +16,9 @@
 static scene *
 one_object (int width, int height, float k)
 {
-  scene *s = scene_new (width, height, 7);
   scene_object o = { 90 * k, 140 * k, 1.5f * k, 0.3f * k, 60 * k, 50 * k,
     1.0f, 0.0f, 11 };
-  scene_add_object (s, &o);
-  return s;
+  return scene_of (width, height, 7, &o, 1);
 }
 
 /* The scene's RGB frame f, converted to format by GStreamer's converter. */
@@ -509,14 +507,12 @@ GST_START_TEST (test_init_from_meta)
   /* Three objects; the first is started by the targets property, the other
    * two are announced upstream as "face" every frame, and a fourth ROI of
    * another type must be ignored. */
-  scene *s = scene_new (W, H, 8);
   scene_object objs[3] = {
     { 70, 80, 1.0f, 0.0f, 50, 40, 1.0f, 0.0f, 41 },
     { 250, 80, -1.0f, 0.0f, 50, 40, 1.0f, 0.0f, 42 },
     { 170, 210, 0.5f, 0.0f, 50, 40, 1.0f, 0.0f, 43 },
   };
-  for (int i = 0; i < 3; i++)
-    scene_add_object (s, &objs[i]);
+  scene *s = scene_of (W, H, 8, objs, 3);
   ct_box start = scene_truth (s, 0, 0);
   gchar *t = targets_for (&start);
   gchar *launch = g_strdup_printf ("cornertrack init-from-meta=face "

@@ -59,11 +59,9 @@ START_TEST (test_large_translation)
   /* A box this large (ellipse over 4 x 6400 px) seeks its new corners on
    * pyramid level 1 (lib/ct-tracker.c); its corners alone, without the
    * colour search, must follow it as a small box's do. */
-  scene *s = scene_new (640, 480, 7);
   scene_object o = { 200, 240, 1.5f, 0.3f, 240, 200, 1.0f, 0.0f, 11 };
-  scene_add_object (s, &o);
   ct_params p = paper_filter ();
-  assert_follows (s, &p, "large translation");
+  assert_follows (scene_of (640, 480, 7, &o, 1), &p, "large translation");
 }
 END_TEST
 
@@ -131,9 +129,8 @@ END_TEST
 
 START_TEST (test_leaves_frame)
 {
-  scene *s = scene_new (352, 288, 3);
   scene_object o = { 250, 140, 3.0f, 0.0f, 50, 40, 1.0f, 0.0f, 31 };
-  scene_add_object (s, &o);
+  scene *s = scene_of (352, 288, 3, &o, 1);
   ct_params p = defaults ();
   p.lost_timeout = 10;
   scene_result r[1];

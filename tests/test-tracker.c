@@ -20,9 +20,8 @@ setup (void)
   params.max_targets = 4;
   ct_rng_seed (&rng, 1);
   ck_assert_int_eq (ct_tracker_new (&params, &rng, &tracker, NULL), CT_OK);
-  sc = scene_new (160, 120, 4);
   scene_object o = { 60, 60, 1.0f, 0.0f, 40, 30, 1.0f, 0.0f, 5 };
-  scene_add_object (sc, &o);
+  sc = scene_of (160, 120, 4, &o, 1);
 }
 
 static void
