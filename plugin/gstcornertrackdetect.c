@@ -387,12 +387,18 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
    * GstCornerTrackDetect:learning-rate:
    *
    * How fast the background follows the picture, 0 to 1; negative (the
-   * default) takes MOG2's own schedule, 1 / history.
+   * default) takes MOG2's own schedule: 1 / (2 n) on the n-th frame, until
+   * that falls to 1 / #GstCornerTrackDetect:history. The fast start clears
+   * the ghosts of what moved in the first frames; the price is that an
+   * object that stands still joins the background after about 0.1 / rate
+   * frames (MOG2's background ratio is 0.9), 50 frames once the rate is
+   * 1 / 500.
    */
   g_object_class_install_property (gobject_class, PROP_LEARNING_RATE,
       g_param_spec_double ("learning-rate", "Learning rate",
           "How fast the background follows the picture; negative: "
-          "1 / history", -1.0, 1.0, def.learning_rate, DETECT_FLAGS));
+          "MOG2's own, 1 / (2 x frames) down to 1 / history", -1.0, 1.0,
+          def.learning_rate, DETECT_FLAGS));
   /**
    * GstCornerTrackDetect:detect-shadows:
    *

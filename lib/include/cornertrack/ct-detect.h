@@ -25,8 +25,9 @@ typedef struct {
   double var_threshold;  /* squared Mahalanobis distance from the model
                           * above which a pixel is foreground, (0, 10000];
                           * 16, MOG2's */
-  double learning_rate;  /* [0, 1], or -1 for 1 / history (MOG2's own
-                          * schedule); -1 */
+  double learning_rate;  /* [0, 1], or -1 for MOG2's own schedule: 1 /
+                          * (2 n) on the n-th frame, down to 1 / history;
+                          * -1 */
   int detect_shadows;    /* 1 drops pixels MOG2 marks as shadow; 1 */
   int min_area;          /* smallest object, px, 1..2^30; 100 */
   int max_area;          /* largest object, px, 1..2^30, >= min_area;
