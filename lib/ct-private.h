@@ -366,6 +366,15 @@ typedef struct {
   int unseen;
 } ct_target;
 
+/* The last detection frame did not see it: the track is lost to the
+ * detector whatever its corners do (SORT reports only matched tracks), and
+ * the detector's to find again. */
+static inline bool
+ct_target_missed (const ct_target *tg)
+{
+  return tg->misses > 0;
+}
+
 /* The frame as every target sees it in one step. */
 typedef struct {
   const ct_klt_feature *feats; /* sorted by id */

@@ -111,7 +111,7 @@ ct_remember_seen (ct_target *targets, int n_slots)
     ct_target *tg = &targets[i];
     if (tg->phase != CT_TARGET_ACTIVE)
       continue;
-    if (tg->state == CT_TRACK_TRACKING && tg->misses == 0) {
+    if (tg->state == CT_TRACK_TRACKING && !ct_target_missed (tg)) {
       /* The published box's own motion, which a detection's correction
        * moves too, halved each frame to damp the detector's noise. */
       float k = 1.0f / (float) (tg->unseen + 1);
@@ -144,7 +144,7 @@ ct_reidentify (ct_target *targets, int n_slots, ct_gallery *g,
     for (int j = 0; j < n_slots; j++) {
       ct_target *o = &targets[j];
       if (o == tg || o->phase != CT_TARGET_ACTIVE || o->tentative
-          || o->reid_pending || o->misses == 0)
+          || o->reid_pending || !ct_target_missed (o))
         continue;
       double s = ct_reid_score (tg, o->model, o->seen_box, o->seen_vx,
           o->seen_vy, o->unseen);

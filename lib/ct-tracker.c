@@ -329,9 +329,7 @@ publish (ct_tracker *t)
     const ct_target *tg = &t->targets[i];
     if (tg->phase != CT_TARGET_ACTIVE || tg->tentative)
       continue;
-    /* A track the last detection frame did not see is lost to the
-     * detector, whatever its corners do: SORT reports only matched tracks. */
-    ct_track_state state = tg->misses > 0 ? CT_TRACK_LOST : tg->state;
+    ct_track_state state = ct_target_missed (tg) ? CT_TRACK_LOST : tg->state;
     ct_track tr = { tg->id, tg->box, t->p.n_corners, tg->published,
       tg->confidence, state, tg->age, tg->since_confident };
     t->tracks[n++] = tr;
@@ -638,12 +636,10 @@ recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
   for (int k = 0; k < nt; k++) {
     int i = (t->search_from + k) % nt;
     ct_target *tg = &t->targets[i];
-    /* A track its detector misses is the detector's to find again (a
-     * matching detection, then re-identification) and is published lost
-     * whatever its filter says: the search serves the tracks the tracker
-     * alone holds. */
+    /* The search serves the tracks the tracker alone holds; a missed one
+     * comes back by a detection, then re-identification. */
     if (tg->phase != CT_TARGET_ACTIVE || tg->state != CT_TRACK_LOST
-        || tg->keys.n_fg < 2 || tg->misses > 0)
+        || tg->keys.n_fg < 2 || ct_target_missed (tg))
       continue;
     st = ct_orb_detect (t->orb, gray, ct_recover_window (tg), &kps, &n, err);
     if (st != CT_OK)
