@@ -41,14 +41,23 @@ chroma_of (int u, int v)
   return t;
 }
 
+static inline void
+put_rgb (uint8_t *out, int y, chroma_terms t)
+{
+  int c = luma_term (y);
+  out[0] = (uint8_t) clamp255 ((c + t.r) >> 16);
+  out[1] = (uint8_t) clamp255 ((c + t.g) >> 16);
+  out[2] = (uint8_t) clamp255 ((c + t.b) >> 16);
+}
+
 void
 ct_yuv_to_rgb (int y, int u, int v, int rgb[3])
 {
-  int c = luma_term (y);
-  chroma_terms t = chroma_of (u, v);
-  rgb[0] = clamp255 ((c + t.r) >> 16);
-  rgb[1] = clamp255 ((c + t.g) >> 16);
-  rgb[2] = clamp255 ((c + t.b) >> 16);
+  uint8_t o[3];
+  put_rgb (o, y, chroma_of (u, v));
+  rgb[0] = o[0];
+  rgb[1] = o[1];
+  rgb[2] = o[2];
 }
 
 /* One row of an I420 or NV12 frame: its luma and its chroma samples, U at
@@ -170,18 +179,22 @@ row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
       out[0] = out[1] = out[2] = row[x];
     return;
   }
-  /* The chroma terms once for the two pixels that share them: the
-   * detector converts whole frames. */
+  /* The detector converts whole frames, two pixels to a chroma sample:
+   * a loop over the pairs has no test in it. */
   yuv_row yr = yuv_row_at (f, y);
-  chroma_terms t = { 0, 0, 0 };
-  for (int x = x0; x < x1; x++, out += 3) {
-    if (x == x0 || (x & 1) == 0)
-      t = chroma_at (&yr, x);
-    int c = luma_term (yr.y[x]);
-    out[0] = (uint8_t) clamp255 ((c + t.r) >> 16);
-    out[1] = (uint8_t) clamp255 ((c + t.g) >> 16);
-    out[2] = (uint8_t) clamp255 ((c + t.b) >> 16);
+  int x = x0;
+  if (x & 1) {
+    put_rgb (out, yr.y[x], chroma_at (&yr, x));
+    out += 3;
+    x++;
   }
+  for (; x + 1 < x1; x += 2, out += 6) {
+    chroma_terms t = chroma_at (&yr, x);
+    put_rgb (out, yr.y[x], t);
+    put_rgb (out + 3, yr.y[x + 1], t);
+  }
+  if (x < x1)
+    put_rgb (out, yr.y[x], chroma_at (&yr, x));
 }
 
 /* The 3-bit level of one channel from its 16.16 value, as clamp255 and
