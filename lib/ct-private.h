@@ -12,7 +12,7 @@
 
 #include "ct-box.h"
 #include "ct-klt.h"
-#include "ct-recover.h"
+#include "ct-keymodel.h"
 #include "ct-tracker.h"
 
 #define CT_HIST_BINS 512 /* RGB 8x8x8, sec. 5 */

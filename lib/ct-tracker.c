@@ -608,7 +608,7 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
   return process_frame (t, colour, gray, err);
 }
 
-/* keypoint_recovery (ct-recover.h). A target takes its keypoint model on
+/* keypoint_recovery (ct-keymodel.h). A target takes its keypoint model on
  * its first frame as a listed track: a detection's tentative track only
  * once confirmed, as most are never confirmed. One lost target is then
  * sought a frame, in turn from the slot after the last one sought: ORB is

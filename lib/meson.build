@@ -57,6 +57,7 @@ ct_sources = files(
   'ct-particles.c',
   'ct-pool.c',
   'ct-proposal.c',
+  'ct-keymodel.c',
   'ct-recover.c',
   'ct-reid.c',
   'ct-rng.c',

@@ -6,7 +6,7 @@
 
 #include "ct-check.h"
 #include "ct-private.h"
-#include "ct-recover.h"
+#include "ct-keymodel.h"
 #include "scene.h"
 
 static ct_keymodel model;

@@ -4,8 +4,8 @@
  * background a match must not belong to. Colour alone cannot tell a target
  * from a look-alike (docs/parameters.md, "Recovery by a widening colour
  * search"); the texture of its first corners can. */
-#ifndef CT_RECOVER_H
-#define CT_RECOVER_H
+#ifndef CT_KEYMODEL_H
+#define CT_KEYMODEL_H
 
 #include <stdbool.h>
 
