@@ -89,12 +89,21 @@ ct_box_grow (ct_box b, float margin)
 ct_box
 ct_box_bounds (const ct_pt *pts, size_t n, float margin)
 {
+  return ct_box_bounds_every (pts, n, 1, margin);
+}
+
+ct_box
+ct_box_bounds_every (const ct_pt *pts, size_t n, size_t stride, float margin)
+{
   float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (size_t i = 0; i < n; i++) {
-    x0 = fminf (x0, pts[i].x);
-    y0 = fminf (y0, pts[i].y);
-    x1 = fmaxf (x1, pts[i].x);
-    y1 = fmaxf (y1, pts[i].y);
+  /* Comparisons, not fminf and fmaxf, which GCC leaves as calls into libm
+   * for their NaN rule; a NaN point is skipped either way. */
+  for (size_t i = 0; i < n * stride; i += stride) {
+    float x = pts[i].x, y = pts[i].y;
+    x0 = x < x0 ? x : x0;
+    y0 = y < y0 ? y : y0;
+    x1 = x > x1 ? x : x1;
+    y1 = y > y1 ? y : y1;
   }
   ct_box b = { x0 - margin, y0 - margin, x1 - x0 + 2 * margin,
     y1 - y0 + 2 * margin };

@@ -37,6 +37,9 @@ ct_box ct_box_grow (ct_box b, float margin);
 
 /* The bounding box of n points, grown by margin. */
 ct_box ct_box_bounds (const ct_pt *pts, size_t n, float margin);
+/* The same over n points stride apart: one corner of every particle. */
+ct_box ct_box_bounds_every (const ct_pt *pts, size_t n, size_t stride,
+    float margin);
 
 /* The share of a's area that b covers; 0 for an empty a. */
 float ct_box_covered (ct_box a, ct_box b);
@@ -220,9 +223,17 @@ ct_box ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
 /* Eq. 6: s = sum_j exp(-|z_j - x|^2 / scale^2) over the observed corners. */
 double ct_shape_s (ct_pt x, const ct_pt *z, int n_z, double scale);
 
+/* The observed corners beyond which eq. 6's terms are skipped: farther
+ * than this many scale units on either axis from x, exp(-d^2) is below
+ * 1e-11 of a match. */
+#define CT_SHAPE_REACH 5.0
+
 /* Eq. 7 and 8: exp(-V) with V = sum over visible i of (s_i - 1)^2. */
 double ct_shape_likelihood (const ct_pt *corners, const bool *visible, int n,
     const ct_pt *z, int n_z, double scale);
+
+/* Eq. 7 and 8 from each corner's s_i (eq. 6) already summed. */
+double ct_shape_likelihood_of (const double *s, const bool *visible, int n);
 
 /* Eq. 10. */
 static inline double
@@ -417,6 +428,9 @@ typedef struct {
   int *zone_index;
   ct_hist_scratch *hist;
   float *box_scratch;      /* 2 * CT_HIST_BINS floats */
+  ct_pt *near_corner;      /* scratch: those of near by one corner's
+                            * particles */
+  double *shape_s;         /* scratch: eq. 6 per particle and corner */
 } ct_step_ctx;
 
 /* Allocates a target slot's arrays for p; false on allocation failure. */

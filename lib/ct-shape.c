@@ -4,8 +4,7 @@
 
 #include <math.h>
 
-/* Beyond this many scale units exp(-d^2) is below 1e-11 of a match: skipped. */
-#define CT_SHAPE_CUTOFF2 25.0
+#define CT_SHAPE_CUTOFF2 (CT_SHAPE_REACH * CT_SHAPE_REACH)
 
 double
 ct_shape_s (ct_pt x, const ct_pt *z, int n_z, double scale)
@@ -21,15 +20,21 @@ ct_shape_s (ct_pt x, const ct_pt *z, int n_z, double scale)
 }
 
 double
+ct_shape_likelihood_of (const double *s, const bool *visible, int n)
+{
+  double v = 0.0;
+  for (int i = 0; i < n; i++)
+    if (visible[i])
+      v += (s[i] - 1.0) * (s[i] - 1.0);
+  return exp (-v);
+}
+
+double
 ct_shape_likelihood (const ct_pt *corners, const bool *visible, int n,
     const ct_pt *z, int n_z, double scale)
 {
-  double v = 0.0;
-  for (int i = 0; i < n; i++) {
-    if (!visible[i])
-      continue;
-    double s = ct_shape_s (corners[i], z, n_z, scale);
-    v += (s - 1.0) * (s - 1.0);
-  }
-  return exp (-v);
+  double s[n > 0 ? n : 1];
+  for (int i = 0; i < n; i++)
+    s[i] = visible[i] ? ct_shape_s (corners[i], z, n_z, scale) : 0.0;
+  return ct_shape_likelihood_of (s, visible, n);
 }

@@ -26,7 +26,8 @@ typedef struct {
   ct_step_ctx ctx;
   ct_box *occluders;
   uint32_t *taken;
-  ct_pt *near;
+  ct_pt *near, *near_corner;
+  double *shape_s;
   int *near_index, *zone_index;
   ct_hist_scratch hist;
   float box_scratch[2 * CT_HIST_BINS];
@@ -81,13 +82,17 @@ worker_alloc (ct_worker *w, const ct_params *p)
   w->occluders = calloc (nt, sizeof *w->occluders);
   w->taken = calloc (nt * (size_t) p->n_corners, sizeof *w->taken);
   w->near = calloc (nf, sizeof *w->near);
+  w->near_corner = calloc (nf, sizeof *w->near_corner);
+  w->shape_s = calloc ((size_t) p->n_particles * (size_t) p->n_corners,
+      sizeof *w->shape_s);
   w->near_index = calloc (nf, sizeof *w->near_index);
   w->zone_index = calloc (nf, sizeof *w->zone_index);
   ct_step_ctx ctx = { p, NULL, w->occluders, 0, w->taken, 0, w->near,
-    w->near_index, w->zone_index, &w->hist, w->box_scratch };
+    w->near_index, w->zone_index, &w->hist, w->box_scratch, w->near_corner,
+    w->shape_s };
   w->ctx = ctx;
-  return w->occluders && w->taken && w->near && w->near_index
-      && w->zone_index;
+  return w->occluders && w->taken && w->near && w->near_corner
+      && w->shape_s && w->near_index && w->zone_index;
 }
 
 static void
@@ -96,6 +101,8 @@ worker_release (ct_worker *w)
   free (w->occluders);
   free (w->taken);
   free (w->near);
+  free (w->near_corner);
+  free (w->shape_s);
   free (w->near_index);
   free (w->zone_index);
 }
