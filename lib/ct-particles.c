@@ -77,30 +77,6 @@ gather_observed (const ct_observation *obs, ct_step_ctx *ctx, ct_box reach)
   return count;
 }
 
-/* Eq. 6 for every particle's every corner into ctx->shape_s, each corner
- * against the observed corners near that corner's particles alone: a
- * corner's particles lie within a few sigma of one another and the
- * target's other corners' observations are out of eq. 6's reach, so this
- * skips only terms ct_shape_s would skip, and sums the rest in the same
- * order. The pixel added to the reach covers the bounds' float rounding. */
-static void
-shape_sums (const ct_target *tg, ct_step_ctx *ctx, int n_z)
-{
-  const ct_params *p = ctx->p;
-  size_t n = (size_t) p->n_corners, np = (size_t) p->n_particles;
-  float margin = (float) (CT_SHAPE_REACH * p->shape_scale) + 1.0f;
-  for (size_t i = 0; i < n; i++) {
-    ct_box r = ct_box_bounds_every (tg->spare + i, np, n, margin);
-    int k = 0;
-    for (int j = 0; j < n_z; j++)
-      if (ct_box_contains (&r, ctx->near[j].x, ctx->near[j].y))
-        ctx->near_corner[k++] = ctx->near[j];
-    for (size_t m = 0; m < np; m++)
-      ctx->shape_s[m * n + i] = ct_shape_s (tg->spare[m * n + i],
-          ctx->near_corner, k, p->shape_scale);
-  }
-}
-
 /* Eq. 1 in the log domain for every drawn particle of tg->spare. */
 static void
 weigh (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
@@ -113,7 +89,8 @@ weigh (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
   ct_box reach = ct_box_bounds (tg->spare, total,
       (float) (CT_SHAPE_REACH * p->shape_scale));
   int n_z = gather_observed (obs, ctx, reach);
-  shape_sums (tg, ctx, n_z);
+  ct_shape_sums (tg->spare, p->n_particles, n, ctx->near, n_z,
+      p->shape_scale, ctx->near_corner, ctx->shape_s);
   ct_fill_bins_around (obs, tg->spare, total, h);
 
   bool any_inside = false;

@@ -232,6 +232,17 @@ double ct_shape_s (ct_pt x, const ct_pt *z, int n_z, double scale);
 double ct_shape_likelihood (const ct_pt *corners, const bool *visible, int n,
     const ct_pt *z, int n_z, double scale);
 
+/* Eq. 6 for each of the n corners of np particles (particle m's at
+ * particles[m * n ...]) into s[m * n + i]: the same values ct_shape_s gives
+ * against all n_z observed corners z, but each corner measured against
+ * those near its own particles only (near holds n_z points of scratch).
+ * A corner's particles lie within a few sigma of one another, and the
+ * observations beyond CT_SHAPE_REACH of all of them, skipped by
+ * ct_shape_s anyway, are left out; the rest are summed in the same order.
+ * The pixel added to the reach covers the bounds' float rounding. */
+void ct_shape_sums (const ct_pt *particles, int np, int n, const ct_pt *z,
+    int n_z, double scale, ct_pt *near, double *s);
+
 /* Eq. 7 and 8 from each corner's s_i (eq. 6) already summed. */
 double ct_shape_likelihood_of (const double *s, const bool *visible, int n);
 

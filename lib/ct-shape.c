@@ -19,6 +19,24 @@ ct_shape_s (ct_pt x, const ct_pt *z, int n_z, double scale)
   return s;
 }
 
+void
+ct_shape_sums (const ct_pt *particles, int np, int n, const ct_pt *z,
+    int n_z, double scale, ct_pt *near, double *s)
+{
+  float margin = (float) (CT_SHAPE_REACH * scale) + 1.0f;
+  for (int i = 0; i < n; i++) {
+    ct_box r = ct_box_bounds_every (particles + i, (size_t) np, (size_t) n,
+        margin);
+    int k = 0;
+    for (int j = 0; j < n_z; j++)
+      if (ct_box_contains (&r, z[j].x, z[j].y))
+        near[k++] = z[j];
+    for (int m = 0; m < np; m++)
+      s[(size_t) m * n + i] = ct_shape_s (particles[(size_t) m * n + i],
+          near, k, scale);
+  }
+}
+
 double
 ct_shape_likelihood_of (const double *s, const bool *visible, int n)
 {

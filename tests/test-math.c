@@ -456,6 +456,38 @@ START_TEST (test_shape_by_hand)
 }
 END_TEST
 
+/* ct_shape_sums leaves out the observed corners far from a corner's
+ * particles; each sum must still be ct_shape_s's to the bit, whether the
+ * observations lie near, on the edge of its reach or far. */
+START_TEST (test_shape_sums_match_every_observation)
+{
+  enum { NP = 40, N = 4, NZ = 60 };
+  static ct_pt particles[NP * N], z[NZ], near[NZ];
+  static double s[NP * N];
+  uint32_t r = 99;
+  for (int m = 0; m < NP; m++)
+    for (int i = 0; i < N; i++) {
+      r = r * 1664525u + 1013904223u;
+      float jx = (float) (r >> 16) / 65536.0f * 6.0f - 3.0f;
+      r = r * 1664525u + 1013904223u;
+      float jy = (float) (r >> 16) / 65536.0f * 6.0f - 3.0f;
+      particles[m * N + i] = (ct_pt) { 50.0f + 40.0f * i + jx, 80.0f + jy };
+    }
+  for (int j = 0; j < NZ; j++) {
+    r = r * 1664525u + 1013904223u;
+    float x = (float) (r >> 12 & 0xfff) / 4096.0f * 220.0f;
+    r = r * 1664525u + 1013904223u;
+    float y = 60.0f + (float) (r >> 12 & 0xfff) / 4096.0f * 40.0f;
+    z[j] = (ct_pt) { x, y };
+  }
+  for (double scale = 1.0; scale <= 4.0; scale *= 2.0) {
+    ct_shape_sums (particles, NP, N, z, NZ, scale, near, s);
+    for (int k = 0; k < NP * N; k++)
+      ck_assert (s[k] == ct_shape_s (particles[k], z, NZ, scale));
+  }
+}
+END_TEST
+
 START_TEST (test_mixed_likelihood)
 {
   ck_assert_double_eq_tol (ct_mixed_likelihood (0.3, 0.5, 0.9), 0.78, 1e-12);
@@ -781,6 +813,7 @@ math_suite (void)
   tcase_add_test (lik, test_sparse_bhattacharyya_matches_dense);
   tcase_add_test (lik, test_colour_likelihood_visible_only);
   tcase_add_test (lik, test_shape_by_hand);
+  tcase_add_test (lik, test_shape_sums_match_every_observation);
   tcase_add_test (lik, test_mixed_likelihood);
   suite_add_tcase (s, lik);
   TCase *ms = tcase_create ("meanshift");
