@@ -158,6 +158,46 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
       (int) f->format);
 }
 
+/* Pixels an rgb_block converts: GCC vectorises a loop of a count it knows
+ * at -O2, and leaves a loop of any count scalar. */
+#define RGB_BLOCK 32
+
+/* RGB_BLOCK pixels of a YUV row from an even x, its chroma samples step
+ * bytes apart, as packed R, G, B bytes: the arithmetic into one plane a
+ * channel first, on vectors, and then packed. */
+static inline void
+rgb_block (const uint8_t *restrict y, const uint8_t *restrict u,
+    const uint8_t *restrict v, int step, uint8_t *restrict out)
+{
+  uint8_t r[RGB_BLOCK], g[RGB_BLOCK], b[RGB_BLOCK];
+  for (int i = 0; i < RGB_BLOCK / 2; i++) {
+    chroma_terms t = chroma_of (u[i * step], v[i * step]);
+    int c0 = luma_term (y[2 * i]), c1 = luma_term (y[2 * i + 1]);
+    r[2 * i] = (uint8_t) clamp255 ((c0 + t.r) >> 16);
+    g[2 * i] = (uint8_t) clamp255 ((c0 + t.g) >> 16);
+    b[2 * i] = (uint8_t) clamp255 ((c0 + t.b) >> 16);
+    r[2 * i + 1] = (uint8_t) clamp255 ((c1 + t.r) >> 16);
+    g[2 * i + 1] = (uint8_t) clamp255 ((c1 + t.g) >> 16);
+    b[2 * i + 1] = (uint8_t) clamp255 ((c1 + t.b) >> 16);
+  }
+  for (int x = 0; x < RGB_BLOCK; x++) {
+    out[3 * x] = r[x];
+    out[3 * x + 1] = g[x];
+    out[3 * x + 2] = b[x];
+  }
+}
+
+/* The whole blocks of a YUV row from an even x to x1; returns where they
+ * end. step is a constant at each call, so that each is vectorised for it. */
+static inline int
+rgb_blocks (const yuv_row *yr, int x, int x1, int step, uint8_t *out)
+{
+  for (; x + RGB_BLOCK <= x1; x += RGB_BLOCK, out += 3 * RGB_BLOCK)
+    rgb_block (yr->y + x, yr->u + (x / 2) * step, yr->v + (x / 2) * step,
+        step, out);
+  return x;
+}
+
 /* One row's pixels in [x0, x1) as packed R, G, B bytes, out[0] for x0,
  * the format dispatched once a row: YUV through BT.601, GRAY8 as grey. */
 static void
@@ -180,7 +220,7 @@ row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
     return;
   }
   /* The detector converts whole frames, two pixels to a chroma sample:
-   * a loop over the pairs has no test in it. */
+   * blocks, then a loop over the pairs left, with no test in it. */
   yuv_row yr = yuv_row_at (f, y);
   int x = x0;
   if (x & 1) {
@@ -188,6 +228,10 @@ row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
     out += 3;
     x++;
   }
+  int end = yr.step == 1 ? rgb_blocks (&yr, x, x1, 1, out)
+      : rgb_blocks (&yr, x, x1, 2, out);
+  out += 3 * (end - x);
+  x = end;
   for (; x + 1 < x1; x += 2, out += 6) {
     chroma_terms t = chroma_at (&yr, x);
     put_rgb (out, yr.y[x], t);
