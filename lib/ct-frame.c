@@ -158,19 +158,18 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
       (int) f->format);
 }
 
-/* Pixels an rgb_block converts: GCC vectorises a loop of a count it knows
+/* n pixels (even) of a YUV row from an even x, their chroma samples step
+ * bytes apart, into one plane a channel: put_rgb's arithmetic. n and step
+ * are constants at every call: GCC vectorises a loop of a count it knows
  * at -O2, and leaves a loop of any count scalar. */
-#define RGB_BLOCK 32
-
-/* RGB_BLOCK pixels of a YUV row from an even x, its chroma samples step
- * bytes apart, as packed R, G, B bytes: the arithmetic into one plane a
- * channel first, on vectors, and then packed. */
 static inline void
-rgb_block (const uint8_t *restrict y, const uint8_t *restrict u,
-    const uint8_t *restrict v, int step, uint8_t *restrict out)
+yuv_planes (const yuv_row *yr, int x, int n, int step, uint8_t *restrict r,
+    uint8_t *restrict g, uint8_t *restrict b)
 {
-  uint8_t r[RGB_BLOCK], g[RGB_BLOCK], b[RGB_BLOCK];
-  for (int i = 0; i < RGB_BLOCK / 2; i++) {
+  const uint8_t *restrict y = yr->y + x;
+  const uint8_t *restrict u = yr->u + (x / 2) * step;
+  const uint8_t *restrict v = yr->v + (x / 2) * step;
+  for (int i = 0; i < n / 2; i++) {
     chroma_terms t = chroma_of (u[i * step], v[i * step]);
     int c0 = luma_term (y[2 * i]), c1 = luma_term (y[2 * i + 1]);
     r[2 * i] = (uint8_t) clamp255 ((c0 + t.r) >> 16);
@@ -180,21 +179,27 @@ rgb_block (const uint8_t *restrict y, const uint8_t *restrict u,
     g[2 * i + 1] = (uint8_t) clamp255 ((c1 + t.g) >> 16);
     b[2 * i + 1] = (uint8_t) clamp255 ((c1 + t.b) >> 16);
   }
-  for (int x = 0; x < RGB_BLOCK; x++) {
-    out[3 * x] = r[x];
-    out[3 * x + 1] = g[x];
-    out[3 * x + 2] = b[x];
-  }
 }
 
-/* The whole blocks of a YUV row from an even x to x1; returns where they
- * end. step is a constant at each call, so that each is vectorised for it. */
+/* The detector's blocks: 32 pixels, the size whose planes fill 16-byte
+ * vectors (16 pairs), where 16 pixels leave them half full and ran at half
+ * the speed. */
+#define RGB_BLOCK 32
+
+/* The whole blocks of a YUV row from an even x to x1 as packed R, G, B
+ * bytes; returns where they end. */
 static inline int
 rgb_blocks (const yuv_row *yr, int x, int x1, int step, uint8_t *out)
 {
-  for (; x + RGB_BLOCK <= x1; x += RGB_BLOCK, out += 3 * RGB_BLOCK)
-    rgb_block (yr->y + x, yr->u + (x / 2) * step, yr->v + (x / 2) * step,
-        step, out);
+  uint8_t r[RGB_BLOCK], g[RGB_BLOCK], b[RGB_BLOCK];
+  for (; x + RGB_BLOCK <= x1; x += RGB_BLOCK, out += 3 * RGB_BLOCK) {
+    yuv_planes (yr, x, RGB_BLOCK, step, r, g, b);
+    for (int i = 0; i < RGB_BLOCK; i++) {
+      out[3 * i] = r[i];
+      out[3 * i + 1] = g[i];
+      out[3 * i + 2] = b[i];
+    }
+  }
   return x;
 }
 
@@ -250,13 +255,24 @@ level3 (int fixed)
   return v < 0 ? 0 : v > 255 ? 7 : v >> 5;
 }
 
-/* fill_row for I420 and NV12: ct_yuv_to_rgb's arithmetic with no RGB row
- * between, since on 1080p video the conversion was a fifth of the frame's
- * time. */
+/* fill_row for I420 and NV12: ct_yuv_to_rgb's arithmetic straight into
+ * bins, with no packed RGB row between, since on 1080p video the
+ * conversion was a fifth of the frame's time; a whole block of the map
+ * through yuv_planes' vectors. */
 static void
 fill_row_yuv (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 {
   yuv_row yr = yuv_row_at (f, y);
+  if (x1 - x0 == CT_BINMAP_BLOCK && (x0 & 1) == 0) {
+    uint8_t r[CT_BINMAP_BLOCK], g[CT_BINMAP_BLOCK], b[CT_BINMAP_BLOCK];
+    if (yr.step == 1)
+      yuv_planes (&yr, x0, CT_BINMAP_BLOCK, 1, r, g, b);
+    else
+      yuv_planes (&yr, x0, CT_BINMAP_BLOCK, 2, r, g, b);
+    for (int i = 0; i < CT_BINMAP_BLOCK; i++)
+      out[x0 + i] = ct_rgb_bin (r[i], g[i], b[i]);
+    return;
+  }
   chroma_terms t = { 0, 0, 0 };
   for (int x = x0; x < x1; x++) {
     if (x == x0 || (x & 1) == 0)
