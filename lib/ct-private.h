@@ -228,10 +228,6 @@ double ct_shape_s (ct_pt x, const ct_pt *z, int n_z, double scale);
  * 1e-11 of a match. */
 #define CT_SHAPE_REACH 5.0
 
-/* Eq. 7 and 8: exp(-V) with V = sum over visible i of (s_i - 1)^2. */
-double ct_shape_likelihood (const ct_pt *corners, const bool *visible, int n,
-    const ct_pt *z, int n_z, double scale);
-
 /* Eq. 6 for each of the n corners of np particles (particle m's at
  * particles[m * n ...]) into s[m * n + i]: the same values ct_shape_s gives
  * against all n_z observed corners z, but each corner measured against
@@ -243,7 +239,8 @@ double ct_shape_likelihood (const ct_pt *corners, const bool *visible, int n,
 void ct_shape_sums (const ct_pt *particles, int np, int n, const ct_pt *z,
     int n_z, double scale, ct_pt *near, double *s);
 
-/* Eq. 7 and 8 from each corner's s_i (eq. 6) already summed. */
+/* Eq. 7 and 8: exp(-V) with V = sum over visible i of (s_i - 1)^2, from
+ * each corner's s_i of eq. 6. */
 double ct_shape_likelihood_of (const double *s, const bool *visible, int n);
 
 /* Eq. 10. */
@@ -439,8 +436,8 @@ typedef struct {
   int *zone_index;
   ct_hist_scratch *hist;
   float *box_scratch;      /* 2 * CT_HIST_BINS floats */
-  ct_pt *near_corner;      /* scratch: those of near by one corner's
-                            * particles */
+  ct_pt *near_corner;      /* scratch: the observed corners near one
+                            * corner's particles */
   double *shape_s;         /* scratch: eq. 6 per particle and corner */
 } ct_step_ctx;
 

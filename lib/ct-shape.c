@@ -46,13 +46,3 @@ ct_shape_likelihood_of (const double *s, const bool *visible, int n)
       v += (s[i] - 1.0) * (s[i] - 1.0);
   return exp (-v);
 }
-
-double
-ct_shape_likelihood (const ct_pt *corners, const bool *visible, int n,
-    const ct_pt *z, int n_z, double scale)
-{
-  double s[n > 0 ? n : 1];
-  for (int i = 0; i < n; i++)
-    s[i] = visible[i] ? ct_shape_s (corners[i], z, n_z, scale) : 0.0;
-  return ct_shape_likelihood_of (s, visible, n);
-}

@@ -428,6 +428,17 @@ END_TEST
 
 /* ---- shape, eq. 6-8, and eq. 10 ---- */
 
+/* Eq. 7 and 8 over corners measured against every observation. */
+static double
+shape_likelihood (const ct_pt *corners, const bool *visible, int n,
+    const ct_pt *z, int n_z, double scale)
+{
+  double s[8];
+  for (int i = 0; i < n; i++)
+    s[i] = ct_shape_s (corners[i], z, n_z, scale);
+  return ct_shape_likelihood_of (s, visible, n);
+}
+
 START_TEST (test_shape_by_hand)
 {
   ct_pt z[2] = { { 10, 10 }, { 30, 11 } };
@@ -442,16 +453,16 @@ START_TEST (test_shape_by_hand)
   ct_pt corners[2] = { x, y };
   bool vis[2] = { true, true };
   double v = (exp (-1.0) - 1.0) * (exp (-1.0) - 1.0);
-  ck_assert_double_eq_tol (ct_shape_likelihood (corners, vis, 2, z, 2, 1.0),
+  ck_assert_double_eq_tol (shape_likelihood (corners, vis, 2, z, 2, 1.0),
       exp (-v), 1e-9);
   /* Two observed corners on one state corner also cost: s = 2, V = 1. */
   ct_pt zz[2] = { { 10, 10 }, { 10, 10 } };
   bool one[2] = { true, false };
-  ck_assert_double_eq_tol (ct_shape_likelihood (corners, one, 2, zz, 2, 1.0),
+  ck_assert_double_eq_tol (shape_likelihood (corners, one, 2, zz, 2, 1.0),
       exp (-1.0), 1e-9);
   /* A hidden corner is left out: nothing visible costs nothing. */
   bool none[2] = { false, false };
-  ck_assert_double_eq_tol (ct_shape_likelihood (corners, none, 2, z, 2, 1.0),
+  ck_assert_double_eq_tol (shape_likelihood (corners, none, 2, z, 2, 1.0),
       1.0, 1e-12);
 }
 END_TEST
