@@ -72,12 +72,6 @@ ct_box_to_rect (const ct_box *b, int width, int height, ct_rect *out)
   return true;
 }
 
-bool
-ct_box_contains (const ct_box *b, float x, float y)
-{
-  return x >= b->x && y >= b->y && x <= b->x + b->w && y <= b->y + b->h;
-}
-
 ct_box
 ct_box_grow (ct_box b, float margin)
 {

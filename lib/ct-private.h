@@ -30,7 +30,12 @@ ct_box_centre (ct_box b)
   return c;
 }
 
-bool ct_box_contains (const ct_box *b, float x, float y);
+/* Inline: the particles' loops test every corner of every particle. */
+static inline bool
+ct_box_contains (const ct_box *b, float x, float y)
+{
+  return x >= b->x && y >= b->y && x <= b->x + b->w && y <= b->y + b->h;
+}
 
 /* b with margin px added on every side. */
 ct_box ct_box_grow (ct_box b, float margin);
