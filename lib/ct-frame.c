@@ -161,7 +161,9 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
 /* n pixels (even) of a YUV row from an even x, their chroma samples step
  * bytes apart, into one plane a channel: put_rgb's arithmetic. n and step
  * are constants at every call: GCC vectorises a loop of a count it knows
- * at -O2, and leaves a loop of any count scalar. */
+ * at -O2, and leaves a loop of any count scalar. The arithmetic is spelled
+ * out: through a helper's pointers GCC left the I420 loop scalar (1.35
+ * against 0.90 ms a 768x576 frame). */
 static inline void
 yuv_planes (const yuv_row *yr, int x, int n, int step, uint8_t *restrict r,
     uint8_t *restrict g, uint8_t *restrict b)
