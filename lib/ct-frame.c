@@ -189,7 +189,9 @@ yuv_planes (const yuv_row *yr, int x, int n, int step, uint8_t *restrict r,
 #define RGB_BLOCK 32
 
 /* The whole blocks of a YUV row from an even x to x1 as packed R, G, B
- * bytes; returns where they end. */
+ * bytes; returns where they end. The caller picks step outside the loop:
+ * with the choice inside it, GCC vectorised the I420 blocks only, and NV12
+ * ran at 1.69 against 0.90 ms a 768x576 frame. */
 static inline int
 rgb_blocks (const yuv_row *yr, int x, int x1, int step, uint8_t *out)
 {
