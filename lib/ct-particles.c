@@ -23,13 +23,20 @@ swap_particles (ct_target *tg)
   tg->spare = t;
 }
 
+/* The bin map's blocks under b grown by h; nothing for an empty or NaN b. */
+static void
+fill_bins_in (const ct_observation *obs, ct_box b, float h)
+{
+  b = ct_box_grow (b, h);
+  if (b.w >= 0 && b.h >= 0)
+    ct_binmap_fill_box (obs->map, obs->frame, b);
+}
+
 void
 ct_fill_bins_around (const ct_observation *obs, const ct_pt *pts, size_t n,
     float h)
 {
-  ct_box b = ct_box_bounds (pts, n, h);
-  if (b.w >= 0 && b.h >= 0)
-    ct_binmap_fill_box (obs->map, obs->frame, b);
+  fill_bins_in (obs, ct_box_bounds (pts, n, 0.0f), h);
 }
 
 /* The prior's window (sec. 4.2): the largest displacement any corner's
@@ -86,12 +93,13 @@ weigh (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
   int n = p->n_corners, np = p->n_particles;
   float h = (float) p->patch_radius;
   size_t total = (size_t) np * n;
-  ct_box reach = ct_box_bounds (tg->spare, total,
-      (float) (CT_SHAPE_REACH * p->shape_scale));
-  int n_z = gather_observed (obs, ctx, reach);
+  /* One pass over the particles for both boxes they need. */
+  ct_box spread = ct_box_bounds (tg->spare, total, 0.0f);
+  int n_z = gather_observed (obs, ctx, ct_box_grow (spread,
+          (float) (CT_SHAPE_REACH * p->shape_scale)));
   ct_shape_sums (tg->spare, p->n_particles, n, ctx->near, n_z,
       p->shape_scale, ctx->near_corner, ctx->shape_s);
-  ct_fill_bins_around (obs, tg->spare, total, h);
+  fill_bins_in (obs, spread, h);
 
   bool any_inside = false;
   for (int m = 0; m < np; m++) {
