@@ -388,6 +388,9 @@ typedef struct {
   ct_box seen_box;
   float seen_vx, seen_vy;
   int unseen;
+
+  double step_ms;    /* its last step's time: the pool takes the dearest
+                      * first (ct-tracker.c) */
 } ct_target;
 
 /* The last detection frame did not see it: the track is lost to the

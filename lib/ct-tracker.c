@@ -493,8 +493,26 @@ step_target (void *data, int item, int worker)
   const frame_job *job = data;
   ct_tracker *t = job->t;
   int slot = t->stepped[item];
+  double t0 = now_ms ();
   ct_step_ctx *ctx = context_for (t, slot, &t->workers[worker], false);
   ct_target_step (&t->targets[slot], job->obs, ctx);
+  t->targets[slot].step_ms = now_ms () - t0;
+}
+
+/* The steps in the order the pool takes them: the dearest last frame
+ * first, so that the last to finish is a cheap one and no thread waits long
+ * on another (Graham's longest-processing-time rule). The tracks do not
+ * depend on the order. */
+static void
+order_by_cost (ct_tracker *t, int n)
+{
+  for (int i = 1; i < n; i++) {
+    int slot = t->stepped[i], j = i;
+    double cost = t->targets[slot].step_ms;
+    for (; j > 0 && t->targets[t->stepped[j - 1]].step_ms < cost; j--)
+      t->stepped[j] = t->stepped[j - 1];
+    t->stepped[j] = slot;
+  }
 }
 
 /* The coupled part of a frame, in slot order: starts pending targets and
@@ -706,6 +724,8 @@ process_frame (ct_tracker *t, const ct_frame *colour,
       return st;
   }
   int n_stepped = start_and_choose (t, &obs);
+  if (ct_pool_size (t->pool) > 1)
+    order_by_cost (t, n_stepped);
   frame_job job = { t, &obs };
   ct_pool_run (t->pool, n_stepped, step_target, &job);
   if (t->orb != NULL && (st = recover (t, &obs, gray, err)) != CT_OK)
