@@ -76,12 +76,84 @@ ct_hist_sqrt (float *hist)
     hist[u] = sqrtf (hist[u]);
 }
 
-double
-ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
-    const float *sqrt_ref, ct_hist_scratch *s)
+/* The most pixels a side of a patch's square holds: patch_radius is at
+ * most 64. */
+#define CT_PATCH_SIDE_MAX (2 * 64 + 1)
+
+/* A patch's square as accumulate reads it, and the squared offsets of its
+ * columns, +inf past its last one: the pair's square is side pixels a side
+ * for both, and a pixel beyond a patch's own rows or columns then weighs
+ * exactly 0 (1 - inf is -inf, and its maximum with 0 is 0), as adding 0
+ * changes no sum. */
+typedef struct {
+  float cx, cy;
+  int x0, y0, x1, y1;
+  float dx2[CT_PATCH_SIDE_MAX];
+} patch_square;
+
+static bool
+square_of (const ct_binmap *map, float cx, float cy, float h, int side,
+    patch_square *q)
 {
-  s->n_touched = 0;
-  float total = accumulate (map, cx, cy, h, s->dense, s);
+  float fx = ceilf (cx - h), fy = ceilf (cy - h);
+  /* Also false for a NaN centre. */
+  if (!(fx >= 0.0f && fy >= 0.0f && fx + side <= (float) map->width
+          && fy + side <= (float) map->height))
+    return false;
+  q->cx = cx;
+  q->cy = cy;
+  q->x0 = (int) fx;
+  q->y0 = (int) fy;
+  q->x1 = (int) floorf (cx + h);
+  q->y1 = (int) floorf (cy + h);
+  for (int j = 0; j < side; j++) {
+    int x = q->x0 + j;
+    q->dx2[j] = x <= q->x1 ? (x - cx) * (x - cx) : INFINITY;
+  }
+  return true;
+}
+
+/* accumulate for two patches at once, each its own adds in its own order:
+ * one patch is bound by its chains of float adds (the total, and a bin's
+ * sum when neighbours share it), and two independent ones overlap. */
+static void
+accumulate_pair (const ct_binmap *map, const patch_square *q, int side,
+    float h, ct_hist_scratch *s, float *total)
+{
+  float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f;
+  float *da = s[0].dense, *db = s[1].dense;
+  uint16_t *la = s[0].touched, *lb = s[1].touched;
+  int na = 0, nb = 0;
+  for (int r = 0; r < side; r++) {
+    int ya = q[0].y0 + r, yb = q[1].y0 + r;
+    float dya2 = ya <= q[0].y1 ? (ya - q[0].cy) * (ya - q[0].cy) : INFINITY;
+    float dyb2 = yb <= q[1].y1 ? (yb - q[1].cy) * (yb - q[1].cy) : INFINITY;
+    const uint16_t *ra = map->bins + (size_t) ya * map->width + q[0].x0;
+    const uint16_t *rb = map->bins + (size_t) yb * map->width + q[1].x0;
+    for (int j = 0; j < side; j++) {
+      float ka = ct_epanechnikov ((q[0].dx2[j] + dya2) * inv_h2);
+      float kb = ct_epanechnikov ((q[1].dx2[j] + dyb2) * inv_h2);
+      uint16_t ua = ra[j], ub = rb[j];
+      la[na] = ua;
+      na += (da[ua] == 0.0f) & (ka > 0.0f);
+      lb[nb] = ub;
+      nb += (db[ub] == 0.0f) & (kb > 0.0f);
+      da[ua] += ka;
+      db[ub] += kb;
+      ta += ka;
+      tb += kb;
+    }
+  }
+  s[0].n_touched = na;
+  s[1].n_touched = nb;
+  total[0] = ta;
+  total[1] = tb;
+}
+
+/* Eq. 9 from a patch's sums in s, which it leaves zeroed. */
+static double
+coefficient (ct_hist_scratch *s, float total, const float *sqrt_ref)
+{
   /* sum_u sqrt (p_u / total) sqrt (q_u): one root a bin, the reference's
    * taken once a frame, and the normalisation once a patch. */
   float rho = 0.0f;
@@ -94,19 +166,54 @@ ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
 }
 
 double
+ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
+    const float *sqrt_ref, ct_hist_scratch *s)
+{
+  s->n_touched = 0;
+  return coefficient (s, accumulate (map, cx, cy, h, s->dense, s), sqrt_ref);
+}
+
+double
 ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible)
 {
+  int side = 2 * (int) ceilf (h) + 1, count = 0, pending = -1;
+  patch_square q[2];
   double sum = 0.0;
-  int count = 0;
   for (int i = 0; i < n; i++) {
     if (!visible[i])
       continue;
-    sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h,
-        sqrt_refs + (size_t) i * CT_HIST_BINS, scratch);
     count++;
+    const float *ref = sqrt_refs + (size_t) i * CT_HIST_BINS;
+    if (pending < 0 && square_of (map, corners[i].x, corners[i].y, h, side,
+            &q[0])) {
+      pending = i;
+      continue;
+    }
+    if (pending >= 0 && square_of (map, corners[i].x, corners[i].y, h, side,
+            &q[1])) {
+      float total[2];
+      accumulate_pair (map, q, side, h, scratch, total);
+      sum += coefficient (&scratch[0], total[0],
+          sqrt_refs + (size_t) pending * CT_HIST_BINS);
+      sum += coefficient (&scratch[1], total[1], ref);
+      pending = -1;
+      continue;
+    }
+    /* A patch at the frame's edge, read alone; the one waiting for a
+     * partner goes first, to keep the corners' order in the sum. */
+    if (pending >= 0) {
+      sum += ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h,
+          sqrt_refs + (size_t) pending * CT_HIST_BINS, scratch);
+      pending = -1;
+    }
+    sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h, ref,
+        scratch);
   }
+  if (pending >= 0)
+    sum += ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h,
+        sqrt_refs + (size_t) pending * CT_HIST_BINS, scratch);
   if (n_visible != NULL)
     *n_visible = count;
   return count > 0 ? sum / count : 0.0;

@@ -29,7 +29,7 @@ typedef struct {
   ct_pt *near, *near_corner;
   double *shape_s;
   int *near_index, *zone_index;
-  ct_hist_scratch hist;
+  ct_hist_scratch hist[2];
   float box_scratch[2 * CT_HIST_BINS];
 } ct_worker;
 
@@ -88,7 +88,7 @@ worker_alloc (ct_worker *w, const ct_params *p)
   w->near_index = calloc (nf, sizeof *w->near_index);
   w->zone_index = calloc (nf, sizeof *w->zone_index);
   ct_step_ctx ctx = { p, NULL, w->occluders, 0, w->taken, 0, w->near,
-    w->near_index, w->zone_index, &w->hist, w->box_scratch, w->near_corner,
+    w->near_index, w->zone_index, w->hist, w->box_scratch, w->near_corner,
     w->shape_s };
   w->ctx = ctx;
   return w->occluders && w->taken && w->near && w->near_corner

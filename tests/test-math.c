@@ -162,16 +162,66 @@ START_TEST (test_colour_likelihood_visible_only)
   static float refs[2 * CT_HIST_BINS];
   refs[5] = 1.0f;                 /* corner 0: matches */
   refs[CT_HIST_BINS + 7] = 1.0f;  /* corner 1: disjoint */
-  static ct_hist_scratch scratch;
+  static ct_hist_scratch scratch[2];
   ct_pt c[2] = { { 4, 4 }, { 5, 5 } };
   bool both[2] = { true, true }, first[2] = { true, false };
   int nv;
   ck_assert_double_eq_tol (ct_colour_likelihood (&m, c, both, 2, 3.0f, refs,
-          &scratch, &nv), 0.5, 1e-6);
+          scratch, &nv), 0.5, 1e-6);
   ck_assert_int_eq (nv, 2);
   ck_assert_double_eq_tol (ct_colour_likelihood (&m, c, first, 2, 3.0f, refs,
-          &scratch, &nv), 1.0, 1e-6);
+          scratch, &nv), 1.0, 1e-6);
   ck_assert_int_eq (nv, 1);
+}
+END_TEST
+
+START_TEST (test_colour_pairs_match_single_patches)
+{
+  /* ct_colour_likelihood reads its patches two at a time; each patch's sum
+   * must be the bits that reading it alone gives, for any radius (whole or
+   * not), any sub-pixel centre, a patch at or past the edge, and any
+   * corners hidden. Runs of one bin, as real patches have, and single
+   * pixels alternate on the map. */
+  enum { W = 48, H = 40, N = 7 };
+  static uint16_t bins[W * H];
+  static float refs[N * CT_HIST_BINS];
+  static ct_hist_scratch pair[2], alone;
+  ct_rng r;
+  ct_rng_seed (&r, 11);
+  const float radii[] = { 1.0f, 2.5f, 3.0f, 6.0f, 6.7f };
+  for (int trial = 0; trial < 400; trial++) {
+    for (int i = 0; i < W * H; i++)
+      bins[i] = (i / 3) % 2 ? (uint16_t) ct_rng_below (&r, 40)
+          : (uint16_t) ((i / 6) % 5);
+    ct_binmap m = { W, H, bins, NULL, 0 };
+    float h = radii[trial % 5];
+    ct_pt c[N];
+    bool vis[N];
+    for (int i = 0; i < N; i++) {
+      c[i].x = (float) (ct_rng_uniform (&r) * (W + 8) - 4);
+      c[i].y = (float) (ct_rng_uniform (&r) * (H + 8) - 4);
+      vis[i] = ct_rng_uniform (&r) < 0.8;
+      ct_patch_histogram (&m, (float) (ct_rng_uniform (&r) * W),
+          (float) (ct_rng_uniform (&r) * H), 4.0f, refs + i * CT_HIST_BINS);
+      ct_hist_sqrt (refs + i * CT_HIST_BINS);
+    }
+    double want = 0.0;
+    int count = 0, nv;
+    for (int i = 0; i < N; i++)
+      if (vis[i]) {
+        want += ct_patch_bhattacharyya (&m, c[i].x, c[i].y, h,
+            refs + i * CT_HIST_BINS, &alone);
+        count++;
+      }
+    want = count > 0 ? want / count : 0.0;
+    double got = ct_colour_likelihood (&m, c, vis, N, h, refs, pair, &nv);
+    ck_assert_int_eq (nv, count);
+    ck_assert_msg (memcmp (&got, &want, sizeof got) == 0,
+        "trial %d, radius %g: %.17g read in pairs, %.17g alone", trial,
+        (double) h, got, want);
+  }
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    ck_assert (pair[0].dense[u] == 0.0f && pair[1].dense[u] == 0.0f);
 }
 END_TEST
 
@@ -823,6 +873,7 @@ math_suite (void)
   tcase_add_test (lik, test_patch_at_frame_edge);
   tcase_add_test (lik, test_sparse_bhattacharyya_matches_dense);
   tcase_add_test (lik, test_colour_likelihood_visible_only);
+  tcase_add_test (lik, test_colour_pairs_match_single_patches);
   tcase_add_test (lik, test_shape_by_hand);
   tcase_add_test (lik, test_shape_sums_match_every_observation);
   tcase_add_test (lik, test_mixed_likelihood);

@@ -13,7 +13,7 @@ static ct_target tg;
 static ct_rng rng;
 static ct_pt near_buf[64];
 static int near_idx[64], zone_idx[64];
-static ct_hist_scratch hist;
+static ct_hist_scratch hist[2];
 static float box_scratch[2 * CT_HIST_BINS];
 static ct_box occluders[2];
 static uint32_t taken[8];
@@ -32,7 +32,7 @@ setup (void)
   ck_assert (ct_target_alloc (&tg, &params));
   ct_rng_seed (&rng, 1);
   ct_step_ctx c = { &params, &rng, occluders, 0, taken, 0, near_buf, near_idx,
-    zone_idx, &hist, box_scratch, NULL, NULL };
+    zone_idx, hist, box_scratch, NULL, NULL };
   ctx = c;
   /* Four corners of a target moving right by 2 px a frame. */
   for (int i = 0; i < N_CORNERS; i++) {
