@@ -173,47 +173,53 @@ ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
   return coefficient (s, accumulate (map, cx, cy, h, s->dense, s), sqrt_ref);
 }
 
+/* The coefficient of the patch in q that waits for a partner, read alone;
+ * 0 when none waits, which adds nothing to a sum. */
+static double
+flush (const ct_binmap *map, const patch_square *q, float h,
+    const float **waiting, ct_hist_scratch *s)
+{
+  if (*waiting == NULL)
+    return 0.0;
+  double rho = ct_patch_bhattacharyya (map, q->cx, q->cy, h, *waiting, s);
+  *waiting = NULL;
+  return rho;
+}
+
 double
 ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible)
 {
-  int side = 2 * (int) ceilf (h) + 1, count = 0, pending = -1;
+  int side = 2 * (int) ceilf (h) + 1, count = 0;
   patch_square q[2];
+  const float *waiting = NULL;  /* the reference of the patch in q[0] */
   double sum = 0.0;
   for (int i = 0; i < n; i++) {
     if (!visible[i])
       continue;
     count++;
     const float *ref = sqrt_refs + (size_t) i * CT_HIST_BINS;
-    if (pending < 0 && square_of (map, corners[i].x, corners[i].y, h, side,
-            &q[0])) {
-      pending = i;
-      continue;
-    }
-    if (pending >= 0 && square_of (map, corners[i].x, corners[i].y, h, side,
-            &q[1])) {
+    if (square_of (map, corners[i].x, corners[i].y, h, side,
+            &q[waiting != NULL])) {
+      if (waiting == NULL) {
+        waiting = ref;
+        continue;
+      }
       float total[2];
       accumulate_pair (map, q, side, h, scratch, total);
-      sum += coefficient (&scratch[0], total[0],
-          sqrt_refs + (size_t) pending * CT_HIST_BINS);
+      sum += coefficient (&scratch[0], total[0], waiting);
       sum += coefficient (&scratch[1], total[1], ref);
-      pending = -1;
+      waiting = NULL;
       continue;
     }
-    /* A patch at the frame's edge, read alone; the one waiting for a
-     * partner goes first, to keep the corners' order in the sum. */
-    if (pending >= 0) {
-      sum += ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h,
-          sqrt_refs + (size_t) pending * CT_HIST_BINS, scratch);
-      pending = -1;
-    }
+    /* A patch at the frame's edge is read alone, after the one waiting, so
+     * that the sum keeps the corners' order. */
+    sum += flush (map, &q[0], h, &waiting, scratch);
     sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h, ref,
         scratch);
   }
-  if (pending >= 0)
-    sum += ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h,
-        sqrt_refs + (size_t) pending * CT_HIST_BINS, scratch);
+  sum += flush (map, &q[0], h, &waiting, scratch);
   if (n_visible != NULL)
     *n_visible = count;
   return count > 0 ? sum / count : 0.0;
