@@ -81,10 +81,10 @@ ct_hist_sqrt (float *hist)
 #define CT_PATCH_SIDE_MAX (2 * 64 + 1)
 
 /* A patch's square as accumulate reads it, and the squared offsets of its
- * columns, +inf past its last one: the pair's square is side pixels a side
- * for both, and a pixel beyond a patch's own rows or columns then weighs
- * exactly 0 (1 - inf is -inf, and its maximum with 0 is 0), as adding 0
- * changes no sum. */
+ * columns, +inf past its last one: the squares of a group read together
+ * are all side pixels a side, and a pixel beyond a patch's own rows or
+ * columns then weighs exactly 0 (1 - inf is -inf, and its maximum with 0
+ * is 0), as adding 0 changes no sum. */
 typedef struct {
   float cx, cy;
   int x0, y0, x1, y1;
@@ -113,41 +113,63 @@ square_of (const ct_binmap *map, float cx, float cy, float h, int side,
   return true;
 }
 
-/* accumulate for two patches at once, each its own adds in its own order:
- * one patch is bound by its chains of float adds (the total, and a bin's
- * sum when neighbours share it), and two independent ones overlap. */
-static void
-accumulate_pair (const ct_binmap *map, const patch_square *q, int side,
-    float h, ct_hist_scratch *s, float *total)
+/* Pixel j of a row of a patch's square (row, dy2: the row's bins from the
+ * square's first column, and its squared offset), as accumulate adds it. */
+static inline void
+add_pixel (const patch_square *q, const uint16_t *row, float dy2, int j,
+    float inv_h2, ct_hist_scratch *s, int *n, float *total)
 {
-  float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f;
-  float *da = s[0].dense, *db = s[1].dense;
-  uint16_t *la = s[0].touched, *lb = s[1].touched;
-  int na = 0, nb = 0;
+  float k = ct_epanechnikov ((q->dx2[j] + dy2) * inv_h2);
+  uint16_t u = row[j];
+  s->touched[*n] = u;
+  *n += (s->dense[u] == 0.0f) & (k > 0.0f);
+  s->dense[u] += k;
+  *total += k;
+}
+
+static inline const uint16_t *
+row_of (const ct_binmap *map, const patch_square *q, int r, float *dy2)
+{
+  int y = q->y0 + r;
+  *dy2 = y <= q->y1 ? (y - q->cy) * (y - q->cy) : INFINITY;
+  return map->bins + (size_t) y * map->width + q->x0;
+}
+
+/* accumulate for two or three patches at once, each its own adds in its own
+ * order: one patch is bound by its chains of float adds (the total, and a
+ * bin's sum when neighbours share it), and independent ones overlap. The
+ * third is a copy of the loop, not an index: over arrays indexed by the
+ * patch, GCC kept the sums in memory and the loop ran at half the speed. */
+static void
+accumulate_group (const ct_binmap *map, const patch_square *q, int count,
+    int side, float h, ct_hist_scratch *s, float *total)
+{
+  float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f, tc = 0.0f;
+  int na = 0, nb = 0, nc = 0;
   for (int r = 0; r < side; r++) {
-    int ya = q[0].y0 + r, yb = q[1].y0 + r;
-    float dya2 = ya <= q[0].y1 ? (ya - q[0].cy) * (ya - q[0].cy) : INFINITY;
-    float dyb2 = yb <= q[1].y1 ? (yb - q[1].cy) * (yb - q[1].cy) : INFINITY;
-    const uint16_t *ra = map->bins + (size_t) ya * map->width + q[0].x0;
-    const uint16_t *rb = map->bins + (size_t) yb * map->width + q[1].x0;
-    for (int j = 0; j < side; j++) {
-      float ka = ct_epanechnikov ((q[0].dx2[j] + dya2) * inv_h2);
-      float kb = ct_epanechnikov ((q[1].dx2[j] + dyb2) * inv_h2);
-      uint16_t ua = ra[j], ub = rb[j];
-      la[na] = ua;
-      na += (da[ua] == 0.0f) & (ka > 0.0f);
-      lb[nb] = ub;
-      nb += (db[ub] == 0.0f) & (kb > 0.0f);
-      da[ua] += ka;
-      db[ub] += kb;
-      ta += ka;
-      tb += kb;
+    float dya2, dyb2, dyc2 = 0.0f;
+    const uint16_t *ra = row_of (map, &q[0], r, &dya2);
+    const uint16_t *rb = row_of (map, &q[1], r, &dyb2);
+    if (count == 3) {
+      const uint16_t *rc = row_of (map, &q[2], r, &dyc2);
+      for (int j = 0; j < side; j++) {
+        add_pixel (&q[0], ra, dya2, j, inv_h2, &s[0], &na, &ta);
+        add_pixel (&q[1], rb, dyb2, j, inv_h2, &s[1], &nb, &tb);
+        add_pixel (&q[2], rc, dyc2, j, inv_h2, &s[2], &nc, &tc);
+      }
+    } else {
+      for (int j = 0; j < side; j++) {
+        add_pixel (&q[0], ra, dya2, j, inv_h2, &s[0], &na, &ta);
+        add_pixel (&q[1], rb, dyb2, j, inv_h2, &s[1], &nb, &tb);
+      }
     }
   }
   s[0].n_touched = na;
   s[1].n_touched = nb;
+  s[2].n_touched = nc;
   total[0] = ta;
   total[1] = tb;
+  total[2] = tc;
 }
 
 /* Eq. 9 from a patch's sums in s, which it leaves zeroed. */
@@ -173,17 +195,22 @@ ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
   return coefficient (s, accumulate (map, cx, cy, h, s->dense, s), sqrt_ref);
 }
 
-/* The coefficient of the patch in q that waits for a partner, read alone;
- * 0 when none waits, which adds nothing to a sum. */
+/* The coefficients of the n patches waiting in q, in their order, summed
+ * onto sum; n becomes 0. */
 static double
-flush (const ct_binmap *map, const patch_square *q, float h,
-    const float **waiting, ct_hist_scratch *s)
+flush (const ct_binmap *map, patch_square *q, int *n, float h,
+    const float **refs, ct_hist_scratch *s, double sum)
 {
-  if (*waiting == NULL)
-    return 0.0;
-  double rho = ct_patch_bhattacharyya (map, q->cx, q->cy, h, *waiting, s);
-  *waiting = NULL;
-  return rho;
+  if (*n == 1) {
+    sum += ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h, refs[0], s);
+  } else if (*n > 1) {
+    float total[3];
+    accumulate_group (map, q, *n, 2 * (int) ceilf (h) + 1, h, s, total);
+    for (int g = 0; g < *n; g++)
+      sum += coefficient (&s[g], total[g], refs[g]);
+  }
+  *n = 0;
+  return sum;
 }
 
 double
@@ -191,35 +218,28 @@ ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible)
 {
-  int side = 2 * (int) ceilf (h) + 1, count = 0;
-  patch_square q[2];
-  const float *waiting = NULL;  /* the reference of the patch in q[0] */
+  int side = 2 * (int) ceilf (h) + 1, count = 0, waiting = 0;
+  patch_square q[3];
+  const float *refs[3];
   double sum = 0.0;
   for (int i = 0; i < n; i++) {
     if (!visible[i])
       continue;
     count++;
     const float *ref = sqrt_refs + (size_t) i * CT_HIST_BINS;
-    if (square_of (map, corners[i].x, corners[i].y, h, side,
-            &q[waiting != NULL])) {
-      if (waiting == NULL) {
-        waiting = ref;
-        continue;
-      }
-      float total[2];
-      accumulate_pair (map, q, side, h, scratch, total);
-      sum += coefficient (&scratch[0], total[0], waiting);
-      sum += coefficient (&scratch[1], total[1], ref);
-      waiting = NULL;
+    if (square_of (map, corners[i].x, corners[i].y, h, side, &q[waiting])) {
+      refs[waiting++] = ref;
+      if (waiting == 3)
+        sum = flush (map, q, &waiting, h, refs, scratch, sum);
       continue;
     }
-    /* A patch at the frame's edge is read alone, after the one waiting, so
+    /* A patch at the frame's edge is read alone, after those waiting, so
      * that the sum keeps the corners' order. */
-    sum += flush (map, &q[0], h, &waiting, scratch);
+    sum = flush (map, q, &waiting, h, refs, scratch, sum);
     sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h, ref,
         scratch);
   }
-  sum += flush (map, &q[0], h, &waiting, scratch);
+  sum = flush (map, q, &waiting, h, refs, scratch, sum);
   if (n_visible != NULL)
     *n_visible = count;
   return count > 0 ? sum / count : 0.0;

@@ -165,8 +165,8 @@ double ct_bhattacharyya (const float *p, const float *q);
 
 /* Eq. 9: the mean Bhattacharyya coefficient over the visible corners of one
  * particle; sqrt_refs holds n reference histograms as square roots
- * (ct_hist_sqrt), scratch two histograms' (the patches are read in pairs).
- * Returns the count of visible corners in *n_visible; 0 visible gives 0. */
+ * (ct_hist_sqrt), scratch three histograms' (the patches are read in
+ * threes). Returns the count of visible corners in *n_visible; 0 visible gives 0. */
 double ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible);
@@ -442,7 +442,7 @@ typedef struct {
   ct_pt *near;             /* scratch: observed corners near the target */
   int *near_index;
   int *zone_index;
-  ct_hist_scratch *hist;   /* two */
+  ct_hist_scratch *hist;   /* three */
   float *box_scratch;      /* 2 * CT_HIST_BINS floats */
   ct_pt *near_corner;      /* scratch: the observed corners near one
                             * corner's particles */

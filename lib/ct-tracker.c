@@ -29,7 +29,7 @@ typedef struct {
   ct_pt *near, *near_corner;
   double *shape_s;
   int *near_index, *zone_index;
-  ct_hist_scratch hist[2];
+  ct_hist_scratch hist[3];
   float box_scratch[2 * CT_HIST_BINS];
 } ct_worker;
 

@@ -162,7 +162,7 @@ START_TEST (test_colour_likelihood_visible_only)
   static float refs[2 * CT_HIST_BINS];
   refs[5] = 1.0f;                 /* corner 0: matches */
   refs[CT_HIST_BINS + 7] = 1.0f;  /* corner 1: disjoint */
-  static ct_hist_scratch scratch[2];
+  static ct_hist_scratch scratch[3];
   ct_pt c[2] = { { 4, 4 }, { 5, 5 } };
   bool both[2] = { true, true }, first[2] = { true, false };
   int nv;
@@ -175,17 +175,17 @@ START_TEST (test_colour_likelihood_visible_only)
 }
 END_TEST
 
-START_TEST (test_colour_pairs_match_single_patches)
+START_TEST (test_colour_groups_match_single_patches)
 {
-  /* ct_colour_likelihood reads its patches two at a time; each patch's sum
-   * must be the bits that reading it alone gives, for any radius (whole or
-   * not), any sub-pixel centre, a patch at or past the edge, and any
-   * corners hidden. Runs of one bin, as real patches have, and single
-   * pixels alternate on the map. */
+  /* ct_colour_likelihood reads its patches three (or two) at a time; each
+   * patch's sum must be the bits that reading it alone gives, for any
+   * radius (whole or not), any sub-pixel centre, a patch at or past the
+   * edge, and any corners hidden. Runs of one bin, as real patches have,
+   * and single pixels alternate on the map. */
   enum { W = 48, H = 40, N = 7 };
   static uint16_t bins[W * H];
   static float refs[N * CT_HIST_BINS];
-  static ct_hist_scratch pair[2], alone;
+  static ct_hist_scratch group[3], alone;
   ct_rng r;
   ct_rng_seed (&r, 11);
   const float radii[] = { 1.0f, 2.5f, 3.0f, 6.0f, 6.7f };
@@ -214,14 +214,15 @@ START_TEST (test_colour_pairs_match_single_patches)
         count++;
       }
     want = count > 0 ? want / count : 0.0;
-    double got = ct_colour_likelihood (&m, c, vis, N, h, refs, pair, &nv);
+    double got = ct_colour_likelihood (&m, c, vis, N, h, refs, group, &nv);
     ck_assert_int_eq (nv, count);
     ck_assert_msg (memcmp (&got, &want, sizeof got) == 0,
-        "trial %d, radius %g: %.17g read in pairs, %.17g alone", trial,
+        "trial %d, radius %g: %.17g read together, %.17g alone", trial,
         (double) h, got, want);
   }
   for (int u = 0; u < CT_HIST_BINS; u++)
-    ck_assert (pair[0].dense[u] == 0.0f && pair[1].dense[u] == 0.0f);
+    ck_assert (group[0].dense[u] == 0.0f && group[1].dense[u] == 0.0f
+        && group[2].dense[u] == 0.0f);
 }
 END_TEST
 
@@ -873,7 +874,7 @@ math_suite (void)
   tcase_add_test (lik, test_patch_at_frame_edge);
   tcase_add_test (lik, test_sparse_bhattacharyya_matches_dense);
   tcase_add_test (lik, test_colour_likelihood_visible_only);
-  tcase_add_test (lik, test_colour_pairs_match_single_patches);
+  tcase_add_test (lik, test_colour_groups_match_single_patches);
   tcase_add_test (lik, test_shape_by_hand);
   tcase_add_test (lik, test_shape_sums_match_every_observation);
   tcase_add_test (lik, test_mixed_likelihood);

@@ -13,7 +13,7 @@ static ct_target tg;
 static ct_rng rng;
 static ct_pt near_buf[64];
 static int near_idx[64], zone_idx[64];
-static ct_hist_scratch hist[2];
+static ct_hist_scratch hist[3];
 static float box_scratch[2 * CT_HIST_BINS];
 static ct_box occluders[2];
 static uint32_t taken[8];
