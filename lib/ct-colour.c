@@ -198,14 +198,14 @@ ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
 /* The coefficients of the n patches waiting in q, in their order, summed
  * onto sum; n becomes 0. */
 static double
-flush (const ct_binmap *map, patch_square *q, int *n, float h,
+flush (const ct_binmap *map, patch_square *q, int *n, int side, float h,
     const float **refs, ct_hist_scratch *s, double sum)
 {
   if (*n == 1) {
     sum += ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h, refs[0], s);
   } else if (*n > 1) {
     float total[3];
-    accumulate_group (map, q, *n, 2 * (int) ceilf (h) + 1, h, s, total);
+    accumulate_group (map, q, *n, side, h, s, total);
     for (int g = 0; g < *n; g++)
       sum += coefficient (&s[g], total[g], refs[g]);
   }
@@ -230,16 +230,16 @@ ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     if (square_of (map, corners[i].x, corners[i].y, h, side, &q[waiting])) {
       refs[waiting++] = ref;
       if (waiting == 3)
-        sum = flush (map, q, &waiting, h, refs, scratch, sum);
+        sum = flush (map, q, &waiting, side, h, refs, scratch, sum);
       continue;
     }
     /* A patch at the frame's edge is read alone, after those waiting, so
      * that the sum keeps the corners' order. */
-    sum = flush (map, q, &waiting, h, refs, scratch, sum);
+    sum = flush (map, q, &waiting, side, h, refs, scratch, sum);
     sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h, ref,
         scratch);
   }
-  sum = flush (map, q, &waiting, h, refs, scratch, sum);
+  sum = flush (map, q, &waiting, side, h, refs, scratch, sum);
   if (n_visible != NULL)
     *n_visible = count;
   return count > 0 ? sum / count : 0.0;
