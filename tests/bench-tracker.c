@@ -2,7 +2,8 @@
  * the particle filters, on synthetic scenes with 1 to 32 targets, with the
  * filters on 1 and on 2 threads in the same run: the cost of a target beyond
  * the first is what the shared KLT pass saves, and the second thread's gain
- * is the rest. The tracks are the same on both (test-threads).
+ * is the rest. The tracks are the same on both (test-threads). Each row
+ * is the fastest of three runs.
  * Usage: bench-tracker [frames]   (default 60; the first 10 are warm-up) */
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,7 +16,7 @@ typedef struct {
 
 /* One scene with n_targets objects, all frames minus the warm-up's share. */
 static timing
-measure (scene *s, int n_targets, int n_threads, int frames)
+measure_once (scene *s, int n_targets, int n_threads, int frames)
 {
   ct_params p;
   ct_params_init (&p);
@@ -35,6 +36,23 @@ measure (scene *s, int n_targets, int n_threads, int frames)
     t.error += r[i].mean_error / n_targets;
   free (r);
   return t;
+}
+
+/* The fastest of ROUNDS runs: the machine's other load only adds, and one
+ * slow run of the one target's row moved every ratio by a third. The
+ * tracks, and so the error, are the same in every run. */
+enum { ROUNDS = 3 };
+
+static timing
+measure (scene *s, int n_targets, int n_threads, int frames)
+{
+  timing best = measure_once (s, n_targets, n_threads, frames);
+  for (int k = 1; k < ROUNDS; k++) {
+    timing t = measure_once (s, n_targets, n_threads, frames);
+    if (t.klt + t.filter < best.klt + best.filter)
+      best = t;
+  }
+  return best;
 }
 
 static scene *
