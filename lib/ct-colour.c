@@ -76,10 +76,6 @@ ct_hist_sqrt (float *hist)
     hist[u] = sqrtf (hist[u]);
 }
 
-/* The most pixels a side of a patch's square holds: patch_radius is at
- * most 64. */
-#define CT_PATCH_SIDE_MAX (2 * 64 + 1)
-
 /* A patch's square as accumulate reads it, and the squared offsets of its
  * columns, +inf past its last one: the squares of a group read together
  * are all side pixels a side, and a pixel beyond a patch's own rows or
@@ -111,6 +107,40 @@ square_of (const ct_binmap *map, float cx, float cy, float h, int side,
     q->dx2[j] = x <= q->x1 ? (x - cx) * (x - cx) : INFINITY;
   }
   return true;
+}
+
+/* How far pixel j of a square of radius h lies, on its axis, from the
+ * nearest place the centre can take: x0 = ceil (cx - h) puts cx - x0 in
+ * (h - 1, h]. */
+static float
+reach_of (int j, float h)
+{
+  return (float) j > h ? (float) j - h
+      : (float) j < h - 1.0f ? h - 1.0f - (float) j : 0.0f;
+}
+
+/* The columns of each row of the square that can weigh more than 0 for
+ * some centre, into s: a pixel half a pixel further than h from every
+ * place the centre can take weighs 0 in any rounding (its r^2 exceeds
+ * 1 + 1/h), and is not visited. About a fifth of the square. */
+static void
+spans_for (float h, int side, ct_hist_scratch *s)
+{
+  float far2 = (h + 0.5f) * (h + 0.5f);
+  for (int r = 0; r < side; r++) {
+    float dr = reach_of (r, h);
+    s->span_lo[r] = side;
+    s->span_hi[r] = -1;
+    for (int j = 0; j < side; j++) {
+      float dj = reach_of (j, h);
+      if (dr * dr + dj * dj < far2) {
+        if (j < s->span_lo[r])
+          s->span_lo[r] = j;
+        s->span_hi[r] = j;
+      }
+    }
+  }
+  s->span_h = h;
 }
 
 /* Pixel j of a row of a patch's square (row, dy2: the row's bins from the
@@ -150,15 +180,16 @@ accumulate_group (const ct_binmap *map, const patch_square *q, int count,
     float dya2, dyb2, dyc2 = 0.0f;
     const uint16_t *ra = row_of (map, &q[0], r, &dya2);
     const uint16_t *rb = row_of (map, &q[1], r, &dyb2);
+    int lo = s[0].span_lo[r], hi = s[0].span_hi[r];
     if (count == 3) {
       const uint16_t *rc = row_of (map, &q[2], r, &dyc2);
-      for (int j = 0; j < side; j++) {
+      for (int j = lo; j <= hi; j++) {
         add_pixel (&q[0], ra, dya2, j, inv_h2, &s[0], &na, &ta);
         add_pixel (&q[1], rb, dyb2, j, inv_h2, &s[1], &nb, &tb);
         add_pixel (&q[2], rc, dyc2, j, inv_h2, &s[2], &nc, &tc);
       }
     } else {
-      for (int j = 0; j < side; j++) {
+      for (int j = lo; j <= hi; j++) {
         add_pixel (&q[0], ra, dya2, j, inv_h2, &s[0], &na, &ta);
         add_pixel (&q[1], rb, dyb2, j, inv_h2, &s[1], &nb, &tb);
       }
@@ -222,6 +253,8 @@ ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
   patch_square q[3];
   const float *refs[3];
   double sum = 0.0;
+  if (scratch[0].span_h != h)
+    spans_for (h, side, &scratch[0]);
   for (int i = 0; i < n; i++) {
     if (!visible[i])
       continue;

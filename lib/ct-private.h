@@ -118,12 +118,21 @@ void ct_binmap_new_frame (ct_binmap *map);
 /* Scratch for one patch histogram: a dense 512-bin array kept zero between
  * uses, and the list of bins touched, so that a patch costs its pixels and
  * not 512 bins. */
+/* The most pixels a side of a patch's square holds: patch_radius is at
+ * most 64. */
+#define CT_PATCH_SIDE_MAX (2 * 64 + 1)
+
 typedef struct {
   float dense[CT_HIST_BINS];
   /* One slot more than bins: every pixel writes the next slot before the
    * count moves on, also once all 512 are listed. */
   uint16_t touched[CT_HIST_BINS + 1];
   int n_touched;
+  /* ct_colour_likelihood's, in the first of its scratches: the columns of
+   * each row of a patch's square that can weigh more than 0, for the
+   * radius span_h (0 until computed). */
+  float span_h;
+  int span_lo[CT_PATCH_SIDE_MAX], span_hi[CT_PATCH_SIDE_MAX];
 } ct_hist_scratch;
 
 /* The Epanechnikov profile k(r^2) = 1 - r^2 for r^2 < 1, else 0 (and for
