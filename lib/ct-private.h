@@ -115,13 +115,13 @@ void ct_binmap_new_frame (ct_binmap *map);
 
 /* ---- colour likelihood (ct-colour.c), eq. 3 and 9 ---- */
 
-/* Scratch for one patch histogram: a dense 512-bin array kept zero between
- * uses, and the list of bins touched, so that a patch costs its pixels and
- * not 512 bins. */
 /* The most pixels a side of a patch's square holds: patch_radius is at
  * most 64. */
 #define CT_PATCH_SIDE_MAX (2 * 64 + 1)
 
+/* Scratch for one patch histogram: a dense 512-bin array kept zero between
+ * uses, and the list of bins touched, so that a patch costs its pixels and
+ * not 512 bins. */
 typedef struct {
   float dense[CT_HIST_BINS];
   /* One slot more than bins: every pixel writes the next slot before the
