@@ -122,7 +122,9 @@ reach_of (int j, float h)
 /* The columns of each row of the square that can weigh more than 0 for
  * some centre, into s: a pixel half a pixel further than h from every
  * place the centre can take weighs 0 in any rounding (its r^2 exceeds
- * 1 + 1/h), and is not visited. About a fifth of the square. */
+ * 1 + 1/h), and is not visited: about a fifth of the square at radius 6.
+ * The exact rows and columns (patch_square's +inf) still decide which of
+ * the visited pixels count. */
 static void
 spans_for (float h, int side, ct_hist_scratch *s)
 {
