@@ -3,13 +3,17 @@
  * are grouped where they move together and unlike the camera. The camera's
  * motion is the image's dominant one (ct_camera_motion); two moving
  * features belong together when their LK windows overlap and their motions
- * agree, and the groups are the connected components of that relation. */
+ * agree, and the groups are the connected components of that relation.
+ * A group holds the part of its object that moves rigidly (a walker's upper
+ * body), so its box then grows over the pixels that changed with it
+ * (ct-moving.h). */
 #include "ct-autoinit.h"
 
 #include <math.h>
 #include <stdlib.h>
 
 #include "ct-error-private.h"
+#include "ct-moving.h"
 
 struct ct_autoinit {
   ct_klt *klt;
@@ -24,7 +28,9 @@ struct ct_autoinit {
   int *moving;        /* indices of the features that moved */
   float *scratch;     /* ct_camera_motion's */
   ct_pt *lo, *hi;     /* per root: its features' bounds */
+  ct_pt *motion;      /* per root: its features' summed motion */
   int capacity;       /* features the arrays hold: all a frame reports */
+  ct_moving moving_px; /* the groups' objects, from the frames' change */
 };
 
 ct_status
@@ -57,8 +63,9 @@ ct_autoinit_new (const ct_params *p, ct_autoinit **out, ct_error *err)
   a->scratch = calloc (2 * (size_t) n, sizeof *a->scratch);
   a->lo = calloc ((size_t) n, sizeof *a->lo);
   a->hi = calloc ((size_t) n, sizeof *a->hi);
+  a->motion = calloc ((size_t) n, sizeof *a->motion);
   if (!a->boxes || !a->parent || !a->size || !a->moving || !a->scratch
-      || !a->lo || !a->hi) {
+      || !a->lo || !a->hi || !a->motion) {
     ct_autoinit_free (a);
     return ct_error_set (err, CT_ERR_NOMEM, "auto-init: out of memory");
   }
@@ -72,6 +79,7 @@ ct_autoinit_free (ct_autoinit *a)
   if (a == NULL)
     return;
   ct_klt_free (a->klt);
+  ct_moving_release (&a->moving_px);
   free (a->boxes);
   free (a->parent);
   free (a->size);
@@ -79,6 +87,7 @@ ct_autoinit_free (ct_autoinit *a)
   free (a->scratch);
   free (a->lo);
   free (a->hi);
+  free (a->motion);
   free (a);
 }
 
@@ -86,6 +95,7 @@ void
 ct_autoinit_reset (ct_autoinit *a)
 {
   ct_klt_reset (a->klt);
+  ct_moving_reset (&a->moving_px);
   a->countdown = 0;
 }
 
@@ -162,6 +172,7 @@ ct_autoinit_search (ct_autoinit *a, const ct_gray_view *gray,
     if (r == k) {
       a->lo[r].x = a->hi[r].x = p->x;
       a->lo[r].y = a->hi[r].y = p->y;
+      a->motion[r].x = a->motion[r].y = 0.0f;
     }
   }
   for (int k = 0; k < n; k++) {
@@ -171,17 +182,27 @@ ct_autoinit_search (ct_autoinit *a, const ct_gray_view *gray,
     a->lo[r].y = fminf (a->lo[r].y, p->y);
     a->hi[r].x = fmaxf (a->hi[r].x, p->x);
     a->hi[r].y = fmaxf (a->hi[r].y, p->y);
+    a->motion[r].x += p->dx;
+    a->motion[r].y += p->dy;
   }
   /* Each feature is the centre of its window: the object reaches half a
    * window past the outermost ones. */
   float m = a->link / 2;
+  bool extent = ct_moving_begin (&a->moving_px, gray, cam);
   *n_boxes = 0;
   for (int k = 0; k < n && *n_boxes < a->max_boxes; k++) {
     if (root (a->parent, k) != k || a->size[k] < a->min_features)
       continue;
     ct_box b = { a->lo[k].x - m, a->lo[k].y - m,
       a->hi[k].x - a->lo[k].x + 2 * m, a->hi[k].y - a->lo[k].y + 2 * m };
+    if (extent) {
+      ct_pt v = { a->motion[k].x / a->size[k], a->motion[k].y / a->size[k] };
+      b = ct_moving_extent (&a->moving_px, gray, cam, b, v, a->tolerance,
+          a->link);
+    }
     a->boxes[(*n_boxes)++] = ct_box_clip (b, gray->width, gray->height);
   }
+  if (!ct_moving_keep (&a->moving_px, gray, cam))
+    return ct_error_set (err, CT_ERR_NOMEM, "auto-init: out of memory");
   return CT_OK;
 }

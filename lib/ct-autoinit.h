@@ -23,7 +23,8 @@ void ct_autoinit_reset (ct_autoinit *a);
 /* Counts one frame. On every CT_AUTOINIT_EVERY-th it follows the features
  * of the whole frame from the last such frame, clusters those that moved
  * unlike the camera (ct_params doc, auto_init) and points *boxes at their
- * boxes, *n_boxes of them; on the others *n_boxes is -1. */
+ * boxes, each grown over the pixels that changed with its group
+ * (ct_moving_extent), *n_boxes of them; on the others *n_boxes is -1. */
 ct_status ct_autoinit_search (ct_autoinit *a, const ct_gray_view *gray,
     const ct_box **boxes, int *n_boxes, ct_error *err);
 

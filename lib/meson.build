@@ -53,6 +53,7 @@ ct_sources = files(
   'ct-frame.c',
   'ct-init.c',
   'ct-meanshift.c',
+  'ct-moving.c',
   'ct-params.c',
   'ct-particles.c',
   'ct-pool.c',

@@ -201,7 +201,9 @@ typedef struct {
    * klt.fb_threshold are linked when their LK windows overlap and their
    * motions agree within the same, and a linked group of n_corners / 2
    * features or more is a candidate box (their bounds, grown by half a
-   * window). Candidates are matched to the tentative targets they start
+   * window, then over the pixels around it, up to its own size past it,
+   * that changed with it across the last three searched frames, the
+   * camera's motion taken out). Candidates are matched to the tentative targets they start
    * like detections (probation, detection_iou): a group that persists over
    * probation searches, and that no live target's box holds half of,
    * becomes a listed target. Only frames without detections search. For
