@@ -483,8 +483,9 @@ void ct_target_step (ct_target *tg, const ct_observation *obs,
 void ct_target_publish_corners (ct_target *tg, int n);
 
 /* keypoint_recovery (ct-recover.c): a lost target's consensus among this
- * frame's n keypoints, taken when it lies within the target's larger side
- * per frame unseen of its last seen box, overlaps no tracked target of the
+ * frame's n keypoints, taken when it lies within the target's width across
+ * and its height up or down per frame unseen of its last seen box (an
+ * ellipse), overlaps no tracked target of the
  * n_slots in all past duplicate_iou, and matches the box's colour model by
  * colour_hold at least; its box then moves there, its corners are placed
  * again and it tracks. True when it moved. */

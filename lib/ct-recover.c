@@ -5,21 +5,25 @@
 
 #include <math.h>
 
-/* A target moves its own size in a frame at most: the window widens by
- * that for every frame it has not been seen. */
-static float
+/* A target moves its own width across and its own height up or down in a
+ * frame at most: the window widens by that for every frame it has not been
+ * seen. Its larger side on both axes made a walker's window three times as
+ * wide as his height allows, and ORB's cost follows the window's area. */
+static ct_pt
 reach (const ct_target *tg)
 {
   const ct_box *seen = &tg->seen_box;
-  return (float) (tg->unseen + 1) * fmaxf (seen->w, seen->h);
+  float frames = (float) (tg->unseen + 1);
+  ct_pt r = { frames * seen->w, frames * seen->h };
+  return r;
 }
 
 ct_box
 ct_recover_window (const ct_target *tg)
 {
   /* The centres within reach, and the box around each. */
-  ct_pt c = ct_box_centre (tg->seen_box);
-  float r = reach (tg), hw = tg->box.w / 2 + r, hh = tg->box.h / 2 + r;
+  ct_pt c = ct_box_centre (tg->seen_box), r = reach (tg);
+  float hw = tg->box.w / 2 + r.x, hh = tg->box.h / 2 + r.y;
   ct_box w = { c.x - hw, c.y - hh, 2 * hw, 2 * hh };
   return w;
 }
@@ -33,8 +37,10 @@ ct_target_recover (ct_target *tg, const ct_observation *obs,
   int votes;
   if (!ct_keymodel_locate (&tg->keys, kps, n, s, &cx, &cy, &votes))
     return false;
-  ct_pt seen = ct_box_centre (tg->seen_box);
-  if (hypotf (cx - seen.x, cy - seen.y) > reach (tg))
+  /* Within the ellipse of the reach's axes. */
+  ct_pt seen = ct_box_centre (tg->seen_box), r = reach (tg);
+  float ex = (cx - seen.x) / r.x, ey = (cy - seen.y) / r.y;
+  if (!(ex * ex + ey * ey <= 1.0f))
     return false;
   ct_box b = { cx - tg->box.w / 2, cy - tg->box.h / 2, tg->box.w,
     tg->box.h };

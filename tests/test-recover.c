@@ -1,5 +1,6 @@
-/* keypoint_recovery: the keypoint model's votes (ct-recover.c), and a lost
- * target found again by the tracker after it jumped out of reach. */
+/* keypoint_recovery: the keypoint model's votes (ct-recover.c), the window
+ * a lost target is sought in, and a lost target found again by the tracker
+ * after it jumped out of reach. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -297,6 +298,24 @@ START_TEST (test_orb_wide_frame)
 }
 END_TEST
 
+START_TEST (test_window_reaches_each_axis_by_its_side)
+{
+  /* A walker's box, 20x60, last seen 2 frames ago: his centre may have
+   * moved 3 widths across and 3 heights up or down since, and the window
+   * holds every box around such a centre. */
+  ct_target tg;
+  memset (&tg, 0, sizeof tg);
+  tg.seen_box = (ct_box) { 100, 50, 20, 60 };
+  tg.box = (ct_box) { 104, 60, 20, 60 };
+  tg.unseen = 2;
+  ct_box w = ct_recover_window (&tg);
+  ck_assert_float_eq_tol (w.w, 20 + 2 * 3 * 20, 1e-3);
+  ck_assert_float_eq_tol (w.h, 60 + 2 * 3 * 60, 1e-3);
+  ck_assert_float_eq_tol (w.x + w.w / 2, 110, 1e-3);
+  ck_assert_float_eq_tol (w.y + w.h / 2, 80, 1e-3);
+}
+END_TEST
+
 static Suite *
 recover_suite (void)
 {
@@ -306,6 +325,7 @@ recover_suite (void)
   tcase_add_test (votes, test_locate_moved_and_scaled);
   tcase_add_test (votes, test_background_does_not_vote);
   tcase_add_test (votes, test_consensus_needs_a_tenth);
+  tcase_add_test (votes, test_window_reaches_each_axis_by_its_side);
   suite_add_tcase (s, votes);
   TCase *tracker = tcase_create ("tracker");
   tcase_set_timeout (tracker, 60);

@@ -97,8 +97,9 @@ typedef struct {
   int camera_motion;
   /* Not in the paper. 1, the default: a lost target is sought by the ORB
    * keypoints of its first box as a listed track, matched and voted for as
-   * in CMT (Nebehay and Pflugfelder, CVPR 2015), within its larger side per
-   * frame lost of where it was last tracked; a consensus whose box also
+   * in CMT (Nebehay and Pflugfelder, CVPR 2015), within its width across
+   * and its height up or down per frame lost of where it was last tracked;
+   * a consensus whose box also
    * matches the colour model by colour_hold moves it there and places its
    * corners again. One lost target is sought a frame, in turn; a track
    * its detector misses (ct_tracker_process_detections) is left to the
