@@ -19,12 +19,7 @@ ct_moving_release (ct_moving *m)
   free (m->older);
   free (m->mid);
   free (m->hist);
-  free (m->lo_x);
-  free (m->lo_y);
-  free (m->hi_x);
-  free (m->hi_y);
-  free (m->stack);
-  free (m->seen);
+  free (m->cell_block);
   memset (m, 0, sizeof *m);
 }
 
@@ -79,21 +74,20 @@ mid_at (const ct_moving *m, int x, int y)
 /* Every 4th pixel of every 4th row is enough for a quantile of a frame. */
 enum { NOISE_STEP = 4 };
 
-/* 3 sigmas of the differences of mid from the older frame (with_cur false)
- * or from cur, from their 90th percentile: a half-normal's is 1.645
- * sigmas, and it holds while nine tenths of the frame are still, where the
- * median of a compressed video's differences is often 0. One grey level
- * at least, the pixels' rounding; -1 when no pixel compares. */
+/* 3 sigmas of the differences of cur from mid, from their 90th
+ * percentile: a half-normal's is 1.645 sigmas, and it holds while nine
+ * tenths of the frame are still, where the median of a compressed video's
+ * differences is often 0. One grey level at least, the pixels' rounding;
+ * -1 when no pixel compares. */
 static float
-pair_noise (ct_moving *m, const ct_gray_view *cur, ct_pt cam, bool with_cur)
+pair_noise (ct_moving *m, const ct_gray_view *cur, ct_pt cam)
 {
   memset (m->hist, 0, 256 * sizeof *m->hist);
   int n = 0;
   for (int y = 0; y < m->height; y += NOISE_STEP)
     for (int x = 0; x < m->width; x += NOISE_STEP) {
       float v;
-      if (!(with_cur ? cur_at (m, cur, cam, x, y, &v) : older_at (m, x, y,
-                  &v)))
+      if (!cur_at (m, cur, cam, x, y, &v))
         continue;
       int d = (int) lroundf (fabsf (mid_at (m, x, y) - v));
       m->hist[d > 255 ? 255 : d]++;
@@ -110,13 +104,15 @@ pair_noise (ct_moving *m, const ct_gray_view *cur, ct_pt cam, bool with_cur)
 bool
 ct_moving_begin (ct_moving *m, const ct_gray_view *cur, ct_pt cam)
 {
-  if (m->n_kept < 2 || cur->width != m->width || cur->height != m->height)
+  /* Each pair's noise is measured once, when its later frame is cur:
+   * ct_moving_keep hands it on as the older pair's. */
+  m->noise_new = -1.0f;
+  if (m->n_kept < 1 || cur->width != m->width || cur->height != m->height)
     return false;
   if (m->hist == NULL && (m->hist = calloc (256, sizeof *m->hist)) == NULL)
     return false;
-  m->noise_old = pair_noise (m, cur, cam, false);
-  m->noise_new = pair_noise (m, cur, cam, true);
-  return m->noise_old > 0.0f && m->noise_new > 0.0f;
+  m->noise_new = pair_noise (m, cur, cam);
+  return m->n_kept == 2 && m->noise_old > 0.0f && m->noise_new > 0.0f;
 }
 
 static bool
@@ -124,20 +120,18 @@ ensure_cells (ct_moving *m, int cells)
 {
   if (cells <= m->capacity)
     return true;
-  int *lx = realloc (m->lo_x, (size_t) cells * sizeof *lx);
-  if (lx) m->lo_x = lx;
-  int *ly = realloc (m->lo_y, (size_t) cells * sizeof *ly);
-  if (ly) m->lo_y = ly;
-  int *hx = realloc (m->hi_x, (size_t) cells * sizeof *hx);
-  if (hx) m->hi_x = hx;
-  int *hy = realloc (m->hi_y, (size_t) cells * sizeof *hy);
-  if (hy) m->hi_y = hy;
-  int *st = realloc (m->stack, (size_t) cells * sizeof *st);
-  if (st) m->stack = st;
-  uint8_t *s = realloc (m->seen, (size_t) cells);
-  if (s) m->seen = s;
-  if (!lx || !ly || !hx || !hy || !st || !s)
+  /* One block: five int arrays, then the marks. */
+  size_t ints = 5 * (size_t) cells * sizeof (int);
+  void *block = realloc (m->cell_block, ints + (size_t) cells);
+  if (block == NULL)
     return false;
+  int *at = m->cell_block = block;
+  m->lo_x = at;
+  m->lo_y = at + cells;
+  m->hi_x = at + 2 * cells;
+  m->hi_y = at + 3 * cells;
+  m->stack = at + 4 * cells;
+  m->seen = (uint8_t *) block + ints;
   m->capacity = cells;
   return true;
 }
@@ -271,6 +265,8 @@ ct_moving_keep (ct_moving *m, const ct_gray_view *cur, ct_pt cam)
     memcpy (m->mid + (size_t) y * cur->width,
         cur->data + (size_t) y * cur->stride, (size_t) cur->width);
   m->cam_mid = cam;
+  m->noise_old = m->noise_new;
+  m->noise_new = -1.0f;
   m->n_kept = m->n_kept < 2 ? m->n_kept + 1 : 2;
   return true;
 }

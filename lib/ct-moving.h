@@ -13,8 +13,9 @@ typedef struct {
   uint8_t *older, *mid;
   int width, height, n_kept;
   ct_pt cam_mid;          /* the camera's motion from older to mid */
-  /* Per pair, the difference above which a pixel changed: 3 robust
-   * sigmas of the pair's differences. */
+  /* Per pair (older and mid, mid and the current frame), the difference
+   * above which a pixel changed: 3 robust sigmas of the pair's
+   * differences; -1 where not measured. */
   float noise_old, noise_new;
   int *hist;              /* 256 bins: a pair's differences */
   /* The cells of the window being grown: their moving pixels' bounds,
@@ -22,6 +23,7 @@ typedef struct {
   int cols, rows, capacity;
   int *lo_x, *lo_y, *hi_x, *hi_y, *stack;
   uint8_t *seen;
+  void *cell_block;       /* the one allocation the cells' arrays share */
 } ct_moving;
 
 /* Frees what m holds; m may be zeroed and never used. */
@@ -31,8 +33,9 @@ void ct_moving_release (ct_moving *m);
 void ct_moving_reset (ct_moving *m);
 
 /* Starts a search on cur, the camera having moved the image by cam since
- * the frame kept last. False while fewer than two frames of cur's size
- * are kept, or out of memory: the extents are then not measured. */
+ * the frame kept last, and measures that pair's noise. False while fewer
+ * than two frames of cur's size are kept, or out of memory: the extents
+ * are then not measured. */
 bool ct_moving_begin (ct_moving *m, const ct_gray_view *cur, ct_pt cam);
 
 /* The object of seed, a group's box in cur that moved by motion since the

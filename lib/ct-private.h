@@ -485,10 +485,10 @@ void ct_target_publish_corners (ct_target *tg, int n);
 /* keypoint_recovery (ct-recover.c): a lost target's consensus among this
  * frame's n keypoints, taken when it lies within the target's width across
  * and its height up or down per frame unseen of its last seen box (an
- * ellipse), overlaps no tracked target of the
- * n_slots in all past duplicate_iou, and matches the box's colour model by
- * colour_hold at least; its box then moves there, its corners are placed
- * again and it tracks. True when it moved. */
+ * ellipse), overlaps no tracked target of the n_slots in all past
+ * duplicate_iou, and matches the box's colour model by colour_hold at
+ * least; its box then moves there, its corners are placed again and it
+ * tracks. True when it moved. */
 bool ct_target_recover (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, const ct_keypoint *kps, int n, ct_recover_scratch *s,
     const ct_target *all, int n_slots);

@@ -99,9 +99,8 @@ typedef struct {
    * keypoints of its first box as a listed track, matched and voted for as
    * in CMT (Nebehay and Pflugfelder, CVPR 2015), within its width across
    * and its height up or down per frame lost of where it was last tracked;
-   * a consensus whose box also
-   * matches the colour model by colour_hold moves it there and places its
-   * corners again. One lost target is sought a frame, in turn; a track
+   * a consensus whose box also matches the colour model by colour_hold
+   * moves it there and places its corners again. One lost target is sought a frame, in turn; a track
    * its detector misses (ct_tracker_process_detections) is left to the
    * detector. 0: a lost target coasts. Over eight seeds 1 lifts deer from
    * 0.366 to 0.504 and changes no other sequence (docs/parameters.md). */
@@ -204,8 +203,8 @@ typedef struct {
    * features or more is a candidate box (their bounds, grown by half a
    * window, then over the pixels around it, up to its own size past it,
    * that changed with it across the last three searched frames, the
-   * camera's motion taken out). Candidates are matched to the tentative targets they start
-   * like detections (probation, detection_iou): a group that persists over
+   * camera's motion taken out). Candidates are matched to the tentative
+   * targets they start like detections (probation, detection_iou): a group that persists over
    * probation searches, and that no live target's box holds half of,
    * becomes a listed target. Only frames without detections search. For
    * moving cameras, where background subtraction cannot work. OFF, the
