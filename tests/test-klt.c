@@ -246,8 +246,9 @@ START_TEST (test_fast_from_the_start)
 END_TEST
 
 /* A camera shake: 14 px right, then back, every frame. Sought along its
- * last motion, every feature would be 28 px off (docs/evaluation.md,
- * "Tried and not kept"); sought from where it was, it is 14 px off. */
+ * last motion, every feature is 28 px off, beyond the reach of the two
+ * finest levels, and must be found by the second search, from where it
+ * was, which is 14 px off. */
 START_TEST (test_shake)
 {
   static uint8_t img[W * H];
@@ -259,6 +260,32 @@ START_TEST (test_shake)
     if (t > 0)
       ck_assert_int_ge (followed_within (klt, t % 2 ? 14.0f : -14.0f, 0.0f,
               0.5f), 300);
+  }
+  ct_klt_free (klt);
+}
+END_TEST
+
+/* Without a pyramid, a search from where a feature was reaches a few
+ * pixels (218 features at 9 px a frame, 99 at 12); sought around where
+ * its last motion puts it, a texture that speeds up by 3 px a frame is
+ * followed up to 30 px a frame (235 features, the rest gone at the left). */
+START_TEST (test_prediction_follows_speeding_texture)
+{
+  static uint8_t img[W * H];
+  ct_klt_params p;
+  ct_klt_params_init (&p);
+  p.pyramid_levels = 0;
+  ct_klt *klt = NULL;
+  ck_assert_int_eq (ct_klt_new (&p, &klt, NULL), CT_OK);
+  float x = 0.0f;
+  for (int t = 0; t <= 10; t++) {
+    x -= 3.0f * (float) t;
+    shift s = { x, 0 };
+    render (img, W, warp_shift, &s);
+    process (klt, img, W);
+    if (t > 1)
+      ck_assert_int_ge (followed_within (klt, -3.0f * (float) t, 0.0f,
+              0.5f), 200);
   }
   ct_klt_free (klt);
 }
@@ -458,6 +485,12 @@ START_TEST (test_invalid_input)
   bad.quality_level = NAN;
   ck_assert_int_eq (ct_klt_params_validate (&bad, &err), CT_ERR_INVALID);
   bad = p;
+  bad.predicted_levels = -1;
+  ck_assert_int_eq (ct_klt_params_validate (&bad, &err), CT_ERR_INVALID);
+  ck_assert_ptr_nonnull (strstr (err.message, "predicted_levels"));
+  bad.predicted_levels = 9;
+  ck_assert_int_eq (ct_klt_params_validate (&bad, &err), CT_ERR_INVALID);
+  bad = p;
   bad.max_features = 0;
   ck_assert_int_eq (ct_klt_params_validate (&bad, &err), CT_ERR_INVALID);
 
@@ -500,6 +533,7 @@ klt_suite (void)
   tcase_add_test (motion, test_ids_stable);
   tcase_add_test (motion, test_fast_from_the_start);
   tcase_add_test (motion, test_shake);
+  tcase_add_test (motion, test_prediction_follows_speeding_texture);
   suite_add_tcase (s, motion);
   TCase *status = tcase_create ("status");
   tcase_add_test (status, test_out_of_bounds);

@@ -22,6 +22,38 @@ struct search_roi {
   int level;
 };
 
+/* Features handed to one Lucas-Kanade pass: where each was, where the pass
+ * starts looking for it, and its place in ct_klt.out. */
+struct lk_batch {
+  std::vector<cv::Point2f> from, to, back;
+  std::vector<uchar> status, back_status;
+  std::vector<float> residual, back_residual;
+  std::vector<size_t> slot;
+
+  void clear ()
+  {
+    from.clear ();
+    to.clear ();
+    slot.clear ();
+  }
+  void add (const cv::Point2f &was, const cv::Point2f &guess, size_t s)
+  {
+    from.push_back (was);
+    to.push_back (guess);
+    slot.push_back (s);
+  }
+  void reserve (size_t n)
+  {
+    for (std::vector<cv::Point2f> *v : { &from, &to, &back })
+      v->reserve (n);
+    status.reserve (n);
+    back_status.reserve (n);
+    residual.reserve (n);
+    back_residual.reserve (n);
+    slot.reserve (n);
+  }
+};
+
 struct ct_klt {
   ct_klt_params params;
   cv::Size win;
@@ -34,9 +66,8 @@ struct ct_klt {
   std::vector<cv::Mat> pyr_prev, pyr_cur;
   cv::Mat mask, level_mask;
   std::vector<search_roi> rois;
-  std::vector<cv::Point2f> prev_pts, next_pts, back_pts, corners;
-  std::vector<uchar> status, back_status;
-  std::vector<float> residual, back_residual;
+  std::vector<cv::Point2f> corners;
+  lk_batch guessed, searched;
   std::vector<ct_klt_feature> feats, out;
 
   /* The global motion's: the coarse level as float, the window, and the
@@ -54,6 +85,7 @@ ct_klt_params_init (ct_klt_params *p)
   p->min_distance = 5.0;
   p->window_size = 15;
   p->pyramid_levels = 3;
+  p->predicted_levels = 1;
   p->fb_threshold = 1.0;
   p->max_residual = 20.0;
   p->max_iterations = 30;
@@ -83,6 +115,9 @@ ct_klt_params_validate (const ct_klt_params *p, ct_error *err)
   if (p->pyramid_levels < 0 || p->pyramid_levels > 8)
     return ct_error_set (err, CT_ERR_INVALID,
         "klt: pyramid_levels %d not in 0..8", p->pyramid_levels);
+  if (p->predicted_levels < 0 || p->predicted_levels > 8)
+    return ct_error_set (err, CT_ERR_INVALID,
+        "klt: predicted_levels %d not in 0..8", p->predicted_levels);
   if (!(p->fb_threshold > 0.0))
     return ct_error_set (err, CT_ERR_INVALID,
         "klt: fb_threshold %g is not positive", p->fb_threshold);
@@ -115,15 +150,10 @@ ct_klt_new (const ct_klt_params *p, ct_klt **out, ct_error *err)
     klt->params = *p;
     klt->win = cv::Size (p->window_size, p->window_size);
     size_t cap = (size_t) p->max_features;
-    klt->prev_pts.reserve (cap);
-    klt->next_pts.reserve (cap);
-    klt->back_pts.reserve (cap);
+    klt->guessed.reserve (cap);
+    klt->searched.reserve (cap);
     klt->corners.reserve (cap);
     klt->rois.reserve (64);
-    klt->status.reserve (cap);
-    klt->back_status.reserve (cap);
-    klt->residual.reserve (cap);
-    klt->back_residual.reserve (cap);
     /* Live features plus those reported lost this frame. */
     klt->feats.reserve (2 * cap);
     klt->out.reserve (2 * cap);
@@ -169,64 +199,96 @@ inside (const ct_klt *klt, const cv::Point2f &p)
       && p.y <= (float) (klt->height - 1);
 }
 
+/* The forward pass over `levels` pyramid levels, then the backward check.
+ * The backward pass starts at the point it must return to, so it needs no
+ * pyramid: the coarse levels are there to catch a large motion, and here
+ * they only let a right track on a blurred frame wander off and be
+ * rejected. */
+static void
+follow (ct_klt *klt, lk_batch &b, int levels, int flags)
+{
+  if (b.from.empty ())
+    return;
+  const ct_klt_params &p = klt->params;
+  cv::TermCriteria crit (cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+      p.max_iterations, p.epsilon);
+  cv::calcOpticalFlowPyrLK (klt->pyr_prev, klt->pyr_cur, b.from, b.to,
+      b.status, b.residual, klt->win, levels, crit, flags, p.min_eigen);
+  b.back = b.from;
+  cv::calcOpticalFlowPyrLK (klt->pyr_cur, klt->pyr_prev, b.to, b.back,
+      b.back_status, b.back_residual, klt->win, 0, crit,
+      cv::OPTFLOW_USE_INITIAL_FLOW, p.min_eigen);
+}
+
+/* Writes the outcome of the k-th feature of b into its slot of klt->out if
+ * it was followed, or if no later pass will seek it; says which. */
+static bool
+settle (ct_klt *klt, const lk_batch &b, size_t k, bool last)
+{
+  const ct_klt_params &p = klt->params;
+  const cv::Point2f &q = b.to[k];
+  ct_feature_status status = CT_FEATURE_TRACKED;
+  ct_lost_reason reason = CT_LOST_NONE;
+  if (!inside (klt, q) || !std::isfinite (q.x) || !std::isfinite (q.y)) {
+    status = CT_FEATURE_OUT_OF_BOUNDS;
+  } else if (!b.status[k]) {
+    status = CT_FEATURE_LOST;
+    reason = CT_LOST_NOT_FOUND;
+  } else if (b.residual[k] > p.max_residual) {
+    status = CT_FEATURE_LOST;
+    reason = CT_LOST_RESIDUAL;
+  } else if (!b.back_status[k]
+      || cv::norm (b.back[k] - b.from[k]) > p.fb_threshold) {
+    status = CT_FEATURE_LOST;
+    reason = CT_LOST_FB_ERROR;
+  }
+  if (status != CT_FEATURE_TRACKED && !last)
+    return false;
+  ct_klt_feature &g = klt->out[b.slot[k]];
+  g.status = status;
+  g.reason = reason;
+  g.dx = g.dy = 0.0f;
+  if (status == CT_FEATURE_TRACKED) {
+    g.dx = q.x - g.x;
+    g.dy = q.y - g.y;
+    g.x = q.x;
+    g.y = q.y;
+  }
+  return true;
+}
+
 /* Follows every live feature of the previous frame into the current one and
- * writes the outcome into klt->out, in id order. */
+ * writes the outcome into klt->out, in id order.
+ *
+ * Each feature is first sought around where its last motion puts it, on the
+ * finest levels only (predicted_levels above the base): with the guess, the
+ * coarse levels would only catch a change of motion, and a feature costs as
+ * much on a coarse level as on the base. One lost that way (a new feature
+ * that moves fast, a shake that reverses) is sought again from where it was
+ * over the whole pyramid, as every feature once was. The front end of
+ * VINS-Fusion (Qin et al., 2019) tracks the same way, frame by frame; here
+ * each feature falls back on its own. */
 static void
 track (ct_klt *klt)
 {
   const ct_klt_params &p = klt->params;
-  klt->prev_pts.clear ();
+  lk_batch &guessed = klt->guessed, &searched = klt->searched;
+  guessed.clear ();
+  searched.clear ();
   for (const ct_klt_feature &f : klt->feats)
-    if (f.status == CT_FEATURE_TRACKED || f.status == CT_FEATURE_NEW)
-      klt->prev_pts.emplace_back (f.x, f.y);
-  if (klt->prev_pts.empty ())
-    return;
-
-  cv::TermCriteria crit (cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
-      p.max_iterations, p.epsilon);
-  cv::calcOpticalFlowPyrLK (klt->pyr_prev, klt->pyr_cur, klt->prev_pts,
-      klt->next_pts, klt->status, klt->residual, klt->win, p.pyramid_levels,
-      crit, 0, p.min_eigen);
-  /* The backward pass starts at the point it must return to, so it needs
-   * no pyramid: the coarse levels are there to catch a large motion, and
-   * here they only let a right track on a blurred frame wander off and be
-   * rejected. The KLT pass also costs about a quarter less. */
-  klt->back_pts = klt->prev_pts;
-  cv::calcOpticalFlowPyrLK (klt->pyr_cur, klt->pyr_prev, klt->next_pts,
-      klt->back_pts, klt->back_status, klt->back_residual, klt->win, 0, crit,
-      cv::OPTFLOW_USE_INITIAL_FLOW, p.min_eigen);
-
-  size_t k = 0;
-  for (const ct_klt_feature &f : klt->feats) {
-    if (f.status != CT_FEATURE_TRACKED && f.status != CT_FEATURE_NEW)
-      continue;
-    ct_klt_feature g = f;
-    const cv::Point2f &q = klt->next_pts[k];
-    g.reason = CT_LOST_NONE;
-    if (!inside (klt, q) || !std::isfinite (q.x) || !std::isfinite (q.y)) {
-      g.status = CT_FEATURE_OUT_OF_BOUNDS;
-    } else if (!klt->status[k]) {
-      g.status = CT_FEATURE_LOST;
-      g.reason = CT_LOST_NOT_FOUND;
-    } else if (klt->residual[k] > p.max_residual) {
-      g.status = CT_FEATURE_LOST;
-      g.reason = CT_LOST_RESIDUAL;
-    } else if (!klt->back_status[k]
-        || cv::norm (klt->back_pts[k] - klt->prev_pts[k]) > p.fb_threshold) {
-      g.status = CT_FEATURE_LOST;
-      g.reason = CT_LOST_FB_ERROR;
-    } else {
-      g.status = CT_FEATURE_TRACKED;
-      g.dx = q.x - f.x;
-      g.dy = q.y - f.y;
-      g.x = q.x;
-      g.y = q.y;
+    if (f.status == CT_FEATURE_TRACKED || f.status == CT_FEATURE_NEW) {
+      guessed.add (cv::Point2f (f.x, f.y), cv::Point2f (f.x + f.dx,
+              f.y + f.dy), klt->out.size ());
+      klt->out.push_back (f);
     }
-    if (g.status != CT_FEATURE_TRACKED)
-      g.dx = g.dy = 0.0f;
-    klt->out.push_back (g);
-    k++;
-  }
+  follow (klt, guessed, std::min (p.predicted_levels, p.pyramid_levels),
+      cv::OPTFLOW_USE_INITIAL_FLOW);
+  for (size_t k = 0; k < guessed.from.size (); k++)
+    if (!settle (klt, guessed, k, false))
+      searched.add (guessed.from[k], guessed.from[k], guessed.slot[k]);
+  follow (klt, searched, p.pyramid_levels, 0);
+  for (size_t k = 0; k < searched.from.size (); k++)
+    settle (klt, searched, k, true);
 }
 
 /* Marks where new corners may appear: the regions (or the whole frame), less

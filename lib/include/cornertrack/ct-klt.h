@@ -29,6 +29,10 @@ typedef struct {
   double min_distance;    /* px between features, >= 0; default 5 */
   int window_size;        /* Lucas-Kanade window side, odd, 5..63; 15 */
   int pyramid_levels;     /* levels above the base, 0..8; default 3 */
+  int predicted_levels;   /* levels above the base that a feature is first
+                           * sought on, around where its last motion puts
+                           * it, 0..8; one lost that way is sought again on
+                           * pyramid_levels from where it was; default 1 */
   double fb_threshold;    /* forward-backward error in px above which a
                            * feature is lost, > 0; default 1.0 */
   double max_residual;    /* mean absolute intensity difference over the
