@@ -18,7 +18,6 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
   if (x0 < 0) x0 = 0;
   if (x1 > map->width - 1) x1 = map->width - 1;
   float h2 = h * h, inv_h2 = 1.0f / h2, total = 0.0f;
-  int n_touched = scratch != NULL ? scratch->n_touched : 0;
   for (int y = y0; y <= y1; y++) {
     float dy2 = (y - cy) * (y - cy);
     const uint16_t *row = map->bins + (size_t) y * map->width;
@@ -29,17 +28,12 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
     for (int x = x0; x <= x1; x++) {
       float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
       uint16_t u = row[x];
-      if (scratch != NULL) {
-        /* Without a branch: the first touch of a bin is unpredictable. */
-        scratch->touched[n_touched] = u;
-        n_touched += (dense[u] == 0.0f) & (k > 0.0f);
-      }
+      if (scratch != NULL)
+        ct_hist_mark (scratch, u);
       dense[u] += k;
       total += k;
     }
   }
-  if (scratch != NULL)
-    scratch->n_touched = n_touched;
   return total;
 }
 
@@ -145,18 +139,38 @@ spans_for (float h, int side, ct_hist_scratch *s)
   s->span_h = h;
 }
 
-/* Pixel j of a row of a patch's square (row, dy2: the row's bins from the
- * square's first column, and its squared offset), as accumulate adds it. */
+/* The kernel weights of columns lo..hi of one row of a patch's square
+ * (dy2: the row's squared offset) into k, four at a time where SSE is:
+ * each is ct_epanechnikov's own subtraction, product and maximum, so the
+ * weights are the same bits either way. */
 static inline void
-add_pixel (const patch_square *q, const uint16_t *row, float dy2, int j,
-    float inv_h2, ct_hist_scratch *s, int *n, float *total)
+row_weights (const patch_square *q, float dy2, int lo, int hi, float inv_h2,
+    float *k)
 {
-  float k = ct_epanechnikov ((q->dx2[j] + dy2) * inv_h2);
+  int j = lo;
+#ifdef __SSE__
+  __m128 vdy2 = _mm_set1_ps (dy2), vinv = _mm_set1_ps (inv_h2);
+  __m128 one = _mm_set1_ps (1.0f), zero = _mm_setzero_ps ();
+  for (; j + 3 <= hi; j += 4) {
+    __m128 r2 = _mm_mul_ps (_mm_add_ps (_mm_loadu_ps (q->dx2 + j), vdy2),
+        vinv);
+    _mm_storeu_ps (k + j, _mm_max_ps (_mm_sub_ps (one, r2), zero));
+  }
+#endif
+  for (; j <= hi; j++)
+    k[j] = ct_epanechnikov ((q->dx2[j] + dy2) * inv_h2);
+}
+
+/* Pixel j of a row of a patch's square (row: its bins from the square's
+ * first column; k: its weights), as accumulate adds it. */
+static inline void
+add_pixel (const uint16_t *row, const float *k, int j, ct_hist_scratch *s,
+    float *total)
+{
   uint16_t u = row[j];
-  s->touched[*n] = u;
-  *n += (s->dense[u] == 0.0f) & (k > 0.0f);
-  s->dense[u] += k;
-  *total += k;
+  ct_hist_mark (s, u);
+  s->dense[u] += k[j];
+  *total += k[j];
 }
 
 static inline const uint16_t *
@@ -177,45 +191,51 @@ accumulate_group (const ct_binmap *map, const patch_square *q, int count,
     int side, float h, ct_hist_scratch *s, float *total)
 {
   float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f, tc = 0.0f;
-  int na = 0, nb = 0, nc = 0;
+  float ka[CT_PATCH_SIDE_MAX], kb[CT_PATCH_SIDE_MAX], kc[CT_PATCH_SIDE_MAX];
   for (int r = 0; r < side; r++) {
-    float dya2, dyb2, dyc2 = 0.0f;
+    float dya2, dyb2, dyc2;
     const uint16_t *ra = row_of (map, &q[0], r, &dya2);
     const uint16_t *rb = row_of (map, &q[1], r, &dyb2);
     int lo = s[0].span_lo[r], hi = s[0].span_hi[r];
+    row_weights (&q[0], dya2, lo, hi, inv_h2, ka);
+    row_weights (&q[1], dyb2, lo, hi, inv_h2, kb);
     if (count == 3) {
       const uint16_t *rc = row_of (map, &q[2], r, &dyc2);
+      row_weights (&q[2], dyc2, lo, hi, inv_h2, kc);
       for (int j = lo; j <= hi; j++) {
-        add_pixel (&q[0], ra, dya2, j, inv_h2, &s[0], &na, &ta);
-        add_pixel (&q[1], rb, dyb2, j, inv_h2, &s[1], &nb, &tb);
-        add_pixel (&q[2], rc, dyc2, j, inv_h2, &s[2], &nc, &tc);
+        add_pixel (ra, ka, j, &s[0], &ta);
+        add_pixel (rb, kb, j, &s[1], &tb);
+        add_pixel (rc, kc, j, &s[2], &tc);
       }
     } else {
       for (int j = lo; j <= hi; j++) {
-        add_pixel (&q[0], ra, dya2, j, inv_h2, &s[0], &na, &ta);
-        add_pixel (&q[1], rb, dyb2, j, inv_h2, &s[1], &nb, &tb);
+        add_pixel (ra, ka, j, &s[0], &ta);
+        add_pixel (rb, kb, j, &s[1], &tb);
       }
     }
   }
-  s[0].n_touched = na;
-  s[1].n_touched = nb;
-  s[2].n_touched = nc;
   total[0] = ta;
   total[1] = tb;
   total[2] = tc;
 }
 
-/* Eq. 9 from a patch's sums in s, which it leaves zeroed. */
+/* Eq. 9 from a patch's sums in s, which it leaves zeroed: sum_u
+ * sqrt (p_u / total) sqrt (q_u), one root a bin, the reference's taken once
+ * a frame, and the normalisation once a patch. A bin marked by weights of 0
+ * only adds exactly 0. */
 static double
 coefficient (ct_hist_scratch *s, float total, const float *sqrt_ref)
 {
-  /* sum_u sqrt (p_u / total) sqrt (q_u): one root a bin, the reference's
-   * taken once a frame, and the normalisation once a patch. */
   float rho = 0.0f;
-  for (int i = 0; i < s->n_touched; i++) {
-    uint16_t u = s->touched[i];
-    rho += sqrtf (s->dense[u]) * sqrt_ref[u];
-    s->dense[u] = 0.0f;
+  for (int w = 0; w < CT_HIST_BINS / 64; w++) {
+    uint64_t bits = s->seen[w];
+    s->seen[w] = 0;
+    while (bits != 0) {
+      int u = w * 64 + __builtin_ctzll (bits);
+      bits &= bits - 1;
+      rho += sqrtf (s->dense[u]) * sqrt_ref[u];
+      s->dense[u] = 0.0f;
+    }
   }
   return total > 0.0f ? rho / sqrtf (total) : 0.0;
 }
@@ -224,7 +244,6 @@ double
 ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
     const float *sqrt_ref, ct_hist_scratch *s)
 {
-  s->n_touched = 0;
   return coefficient (s, accumulate (map, cx, cy, h, s->dense, s), sqrt_ref);
 }
 

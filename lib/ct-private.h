@@ -120,20 +120,26 @@ void ct_binmap_new_frame (ct_binmap *map);
 #define CT_PATCH_SIDE_MAX (2 * 64 + 1)
 
 /* Scratch for one patch histogram: a dense 512-bin array kept zero between
- * uses, and the list of bins touched, so that a patch costs its pixels and
- * not 512 bins. */
+ * uses, and a bit for each bin a pixel touched, so that a patch costs its
+ * pixels and the bins it touched, not 512 roots. Every pixel sets its bit,
+ * with no test: a list of the bins first touched made each pixel wait on
+ * its bin's sum (to tell whether it was the first) and on the list's
+ * length, and cost a patch a third of its time (tests/bench-tracker). */
 typedef struct {
   float dense[CT_HIST_BINS];
-  /* One slot more than bins: every pixel writes the next slot before the
-   * count moves on, also once all 512 are listed. */
-  uint16_t touched[CT_HIST_BINS + 1];
-  int n_touched;
+  uint64_t seen[CT_HIST_BINS / 64];
   /* ct_colour_likelihood's, in the first of its scratches: the columns of
    * each row of a patch's square that can weigh more than 0, for the
    * radius span_h (0 until computed). */
   float span_h;
   int span_lo[CT_PATCH_SIDE_MAX], span_hi[CT_PATCH_SIDE_MAX];
 } ct_hist_scratch;
+
+static inline void
+ct_hist_mark (ct_hist_scratch *s, uint16_t u)
+{
+  s->seen[u >> 6] |= (uint64_t) 1 << (u & 63);
+}
 
 /* The Epanechnikov profile k(r^2) = 1 - r^2 for r^2 < 1, else 0 (and for
  * a NaN): 1 - r^2 is positive exactly when r^2 < 1. As a maximum it is one

@@ -131,10 +131,9 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
   }
   for (int u = 0; u < CT_HIST_BINS; u++)
     ck_assert_float_eq (scratch.dense[u], 0.0f);
-  /* A patch holding every one of the 512 bins fills the list of touched
-   * bins to its end, and each later pixel still writes the slot past it:
-   * UBSan's bounds check (meson test --setup asan) fails without that
-   * slot. */
+  /* A patch holding every one of the 512 bins marks every word of the
+   * scratch's bits, the last bin's the top bit of the last word, and each
+   * must be read and cleared. */
   enum { S = 64 };
   static uint16_t all[S * S];
   for (int i = 0; i < S * S; i++)
@@ -151,7 +150,10 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
   ct_hist_sqrt (ref);
   ck_assert_double_eq_tol (ct_patch_bhattacharyya (&m, 32.0f, 32.0f, 40.0f,
           ref, &scratch), want, 1e-5);
-  ck_assert_int_eq (scratch.n_touched, CT_HIST_BINS);
+  for (int w = 0; w < CT_HIST_BINS / 64; w++)
+    ck_assert_uint_eq (scratch.seen[w], 0);
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    ck_assert_float_eq (scratch.dense[u], 0.0f);
 }
 END_TEST
 
