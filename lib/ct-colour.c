@@ -21,10 +21,10 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
   for (int y = y0; y <= y1; y++) {
     float dy2 = (y - cy) * (y - cy);
     const uint16_t *row = map->bins + (size_t) y * map->width;
-    /* Every row spans the disc's square, its corners weighed 0 and listed
-     * nowhere: a row of one length is a loop the branch predictor learns,
-     * where the disc's chord changed length every row, and adding 0
-     * changes no sum. */
+    /* Every row spans the disc's square, its corners weighed 0: a row of
+     * one length is a loop the branch predictor learns, where the disc's
+     * chord changed length every row, and adding 0 changes no sum (nor
+     * eq. 9's, for a bin only they mark). */
     for (int x = x0; x <= x1; x++) {
       float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
       uint16_t u = row[x];
