@@ -5,6 +5,13 @@
 #include <math.h>
 #include <string.h>
 
+/* Marks bin u as touched by the patch being summed in s. */
+static inline void
+hist_mark (ct_hist_scratch *s, uint16_t u)
+{
+  s->seen[u >> 6] |= (uint64_t) 1 << (u & 63);
+}
+
 /* Visits every pixel of the patch with its kernel weight; returns the sum of
  * weights, the 1 / C_h of eq. 3. */
 static float
@@ -29,7 +36,7 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
       float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
       uint16_t u = row[x];
       if (scratch != NULL)
-        ct_hist_mark (scratch, u);
+        hist_mark (scratch, u);
       dense[u] += k;
       total += k;
     }
@@ -168,7 +175,7 @@ add_pixel (const uint16_t *row, const float *k, int j, ct_hist_scratch *s,
     float *total)
 {
   uint16_t u = row[j];
-  ct_hist_mark (s, u);
+  hist_mark (s, u);
   s->dense[u] += k[j];
   *total += k[j];
 }

@@ -124,7 +124,7 @@ void ct_binmap_new_frame (ct_binmap *map);
  * pixels and the bins it touched, not 512 roots. Every pixel sets its bit,
  * with no test: a list of the bins first touched made each pixel wait on
  * its bin's sum (to tell whether it was the first) and on the list's
- * length, and cost a patch a third of its time (tests/bench-tracker). */
+ * length (docs/evaluation.md, "Eq. 3's touched bins as bits"). */
 typedef struct {
   float dense[CT_HIST_BINS];
   uint64_t seen[CT_HIST_BINS / 64];
@@ -134,12 +134,6 @@ typedef struct {
   float span_h;
   int span_lo[CT_PATCH_SIDE_MAX], span_hi[CT_PATCH_SIDE_MAX];
 } ct_hist_scratch;
-
-static inline void
-ct_hist_mark (ct_hist_scratch *s, uint16_t u)
-{
-  s->seen[u >> 6] |= (uint64_t) 1 << (u & 63);
-}
 
 /* The Epanechnikov profile k(r^2) = 1 - r^2 for r^2 < 1, else 0 (and for
  * a NaN): 1 - r^2 is positive exactly when r^2 < 1. As a maximum it is one

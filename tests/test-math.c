@@ -104,6 +104,16 @@ START_TEST (test_patch_at_frame_edge)
 }
 END_TEST
 
+/* A patch's scratch is left as it was found: every sum 0, every bit clear. */
+static void
+assert_scratch_clear (const ct_hist_scratch *s)
+{
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    ck_assert_float_eq (s->dense[u], 0.0f);
+  for (int w = 0; w < CT_HIST_BINS / 64; w++)
+    ck_assert_uint_eq (s->seen[w], 0);
+}
+
 START_TEST (test_sparse_bhattacharyya_matches_dense)
 {
   /* The sparse path the filter uses against the plain two-histogram sum, on
@@ -129,8 +139,7 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
     double got = ct_patch_bhattacharyya (&m, cx, cy, h, ref, &scratch);
     ck_assert_double_eq_tol (got, want, 1e-5);
   }
-  for (int u = 0; u < CT_HIST_BINS; u++)
-    ck_assert_float_eq (scratch.dense[u], 0.0f);
+  assert_scratch_clear (&scratch);
   /* A patch holding every one of the 512 bins marks every word of the
    * scratch's bits, the last bin's the top bit of the last word, and each
    * must be read and cleared. */
@@ -150,10 +159,7 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
   ct_hist_sqrt (ref);
   ck_assert_double_eq_tol (ct_patch_bhattacharyya (&m, 32.0f, 32.0f, 40.0f,
           ref, &scratch), want, 1e-5);
-  for (int w = 0; w < CT_HIST_BINS / 64; w++)
-    ck_assert_uint_eq (scratch.seen[w], 0);
-  for (int u = 0; u < CT_HIST_BINS; u++)
-    ck_assert_float_eq (scratch.dense[u], 0.0f);
+  assert_scratch_clear (&scratch);
 }
 END_TEST
 
