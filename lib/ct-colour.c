@@ -254,22 +254,60 @@ ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
   return coefficient (s, accumulate (map, cx, cy, h, s->dense, s), sqrt_ref);
 }
 
-/* The coefficients of the n patches waiting in q, in their order, summed
- * onto sum; n becomes 0. */
-static double
+/* The coefficients of the n patches waiting in q into out[at[g]]; n
+ * becomes 0. */
+static void
 flush (const ct_binmap *map, patch_square *q, int *n, int side, float h,
-    const float **refs, ct_hist_scratch *s, double sum)
+    const float **refs, ct_hist_scratch *s, double *out, const int *at)
 {
   if (*n == 1) {
-    sum += ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h, refs[0], s);
+    out[at[0]] = ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h, refs[0],
+        s);
   } else if (*n > 1) {
     float total[3];
     accumulate_group (map, q, *n, side, h, s, total);
     for (int g = 0; g < *n; g++)
-      sum += coefficient (&s[g], total[g], refs[g]);
+      out[at[g]] = coefficient (&s[g], total[g], refs[g]);
   }
   *n = 0;
-  return sum;
+}
+
+/* The coefficient of each patch centred at centres[k] (visible[k], where
+ * visible is given) against the reference at sqrt_refs + k * ref_stride,
+ * into out[k]. Patches inside the frame are read in threes; one at the
+ * frame's edge alone. */
+static void
+coefficients (const ct_binmap *map, const ct_pt *centres, const bool *visible,
+    int n, float h, const float *sqrt_refs, size_t ref_stride,
+    ct_hist_scratch *scratch, double *out)
+{
+  int side = 2 * (int) ceilf (h) + 1, waiting = 0, at[3];
+  patch_square q[3];
+  const float *refs[3];
+  if (scratch[0].span_h != h)
+    spans_for (h, side, &scratch[0]);
+  for (int k = 0; k < n; k++) {
+    if (visible != NULL && !visible[k])
+      continue;
+    const float *ref = sqrt_refs + (size_t) k * ref_stride;
+    if (square_of (map, centres[k].x, centres[k].y, h, side, &q[waiting])) {
+      at[waiting] = k;
+      refs[waiting++] = ref;
+      if (waiting == 3)
+        flush (map, q, &waiting, side, h, refs, scratch, out, at);
+      continue;
+    }
+    out[k] = ct_patch_bhattacharyya (map, centres[k].x, centres[k].y, h, ref,
+        scratch);
+  }
+  flush (map, q, &waiting, side, h, refs, scratch, out, at);
+}
+
+void
+ct_patch_coefficients (const ct_binmap *map, const ct_pt *centres, int n,
+    float h, const float *sqrt_ref, ct_hist_scratch *scratch, double *out)
+{
+  coefficients (map, centres, NULL, n, h, sqrt_ref, 0, scratch, out);
 }
 
 double
@@ -277,30 +315,16 @@ ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible)
 {
-  int side = 2 * (int) ceilf (h) + 1, count = 0, waiting = 0;
-  patch_square q[3];
-  const float *refs[3];
-  double sum = 0.0;
-  if (scratch[0].span_h != h)
-    spans_for (h, side, &scratch[0]);
-  for (int i = 0; i < n; i++) {
-    if (!visible[i])
-      continue;
-    count++;
-    const float *ref = sqrt_refs + (size_t) i * CT_HIST_BINS;
-    if (square_of (map, corners[i].x, corners[i].y, h, side, &q[waiting])) {
-      refs[waiting++] = ref;
-      if (waiting == 3)
-        sum = flush (map, q, &waiting, side, h, refs, scratch, sum);
-      continue;
+  double coef[CT_MAX_CORNERS], sum = 0.0;
+  int count = 0;
+  coefficients (map, corners, visible, n, h, sqrt_refs, CT_HIST_BINS,
+      scratch, coef);
+  /* In the corners' order, whatever order the patches were read in. */
+  for (int i = 0; i < n; i++)
+    if (visible[i]) {
+      sum += coef[i];
+      count++;
     }
-    /* A patch at the frame's edge is read alone, after those waiting, so
-     * that the sum keeps the corners' order. */
-    sum = flush (map, q, &waiting, side, h, refs, scratch, sum);
-    sum += ct_patch_bhattacharyya (map, corners[i].x, corners[i].y, h, ref,
-        scratch);
-  }
-  sum = flush (map, q, &waiting, side, h, refs, scratch, sum);
   if (n_visible != NULL)
     *n_visible = count;
   return count > 0 ? sum / count : 0.0;

@@ -295,6 +295,16 @@ fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
     fill_row_yuv (f, y, x0, x1, out);
     return;
   }
+  int r, g, b, bpp;
+  if (packed_layout (f->format, &r, &g, &b, &bpp)) {
+    /* Straight from the frame's bytes: the copy through row_rgb cost as
+     * much as the bins (bench-tracker's scenes are RGB). */
+    const uint8_t *p = f->planes[0] + (size_t) y * f->strides[0]
+        + (size_t) x0 * bpp;
+    for (int x = x0; x < x1; x++, p += bpp)
+      out[x] = ct_rgb_bin (p[r], p[g], p[b]);
+    return;
+  }
   uint8_t rgb[3 * CT_BINMAP_BLOCK];
   row_rgb (f, y, x0, x1, rgb);
   for (int x = x0; x < x1; x++) {

@@ -59,7 +59,7 @@ _Static_assert (sizeof (ct_auto_init) == sizeof (int), "enum as int");
   { #f, offsetof (ct_params, f), CT_PARAM_DOUBLE, lo, hi }
 
 static const ct_param_range ranges[] = {
-  INT_FIELD (n_corners, 1, 32),
+  INT_FIELD (n_corners, 1, CT_MAX_CORNERS),
   INT_FIELD (n_particles, 1, 4096),
   DOUBLE_FIELD (alpha, 0.0, 1.0),
   DOUBLE_FIELD (sigma, 1e-3, 50.0),

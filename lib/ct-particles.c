@@ -101,21 +101,23 @@ weigh (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
       p->shape_scale, ctx->near_corner, ctx->shape_s);
   fill_bins_in (obs, spread, h);
 
+  ct_colour_cells *cells = ctx->cells;
+  for (size_t k = 0; k < total; k++)
+    cells->visible[k] = !ct_in_occlusion (ctx, tg->spare[k].x,
+        tg->spare[k].y);
+  ct_particles_colour (obs->map, tg->spare, np, n, h, tg->ref, cells,
+      ctx->hist);
+
   bool any_inside = false;
   for (int m = 0; m < np; m++) {
     const ct_pt *prev = tg->particles + (size_t) m * n;
     const ct_pt *cur = tg->spare + (size_t) m * n;
-    for (int i = 0; i < n; i++)
-      tg->visible[i] = !ct_in_occlusion (ctx, cur[i].x, cur[i].y);
-    int n_vis = 0;
-    double colour = ct_colour_likelihood (obs->map, cur, tg->visible, n, h,
-        tg->ref, ctx->hist, &n_vis);
     /* With every corner hidden nothing is observed: the likelihood is flat. */
     double lik = 1.0;
-    if (n_vis > 0) {
+    if (cells->n_visible[m] > 0) {
       double shape = ct_shape_likelihood_of (ctx->shape_s + (size_t) m * n,
-          tg->visible, n);
-      lik = ct_mixed_likelihood (p->alpha, shape, colour);
+          cells->visible + (size_t) m * n, n);
+      lik = ct_mixed_likelihood (p->alpha, shape, cells->colour[m]);
     }
     double lw = tg->logw[m] + log (lik);
     if (p->proposal_correction)

@@ -180,6 +180,48 @@ double ct_colour_likelihood (const ct_binmap *map, const ct_pt *corners,
     const bool *visible, int n, float h, const float *sqrt_refs,
     ct_hist_scratch *scratch, int *n_visible);
 
+/* The coefficients of the n patches centred at centres against one
+ * reference (as square roots), into out[n]: ct_patch_bhattacharyya's, read
+ * three at a time. */
+void ct_patch_coefficients (const ct_binmap *map, const ct_pt *centres,
+    int n, float h, const float *sqrt_ref, ct_hist_scratch *scratch,
+    double *out);
+
+/* ---- eq. 9 for all of a target's particles (ct-particle-colour.c) ---- */
+
+/* What ct_particles_colour reads and writes, for up to the n_particles and
+ * n_corners it was allocated for; the table is kept empty between uses. */
+typedef struct {
+  bool *visible;      /* in: particle m's corner i at m * n + i */
+  double *colour;     /* out: each particle's eq. 9 */
+  int *n_visible;     /* out: each particle's visible corners */
+  /* A corner's distinct cells (squares half a pixel a side): an
+   * open-addressing table from a cell's coordinates to its index, each
+   * cell's centre, slot and coefficient, and each particle's cell. */
+  int mask;
+  uint64_t *keys;
+  int *cell_of_slot, *slots, *cell_of;
+  ct_pt *centres;
+  double *coef;
+} ct_colour_cells;
+
+/* An empty slot's key: the cell (INT32_MIN, INT32_MIN)'s, which no centre
+ * falls in (the cell (-1, -1), all bits set, is one). */
+#define CT_CELL_EMPTY (UINT64_C (1) << 63 | UINT64_C (1) << 31)
+
+bool ct_colour_cells_alloc (ct_colour_cells *c, int n_particles,
+    int n_corners);
+void ct_colour_cells_release (ct_colour_cells *c);
+
+/* Eq. 9 for each of np particles of n corners (particle m's corner i at
+ * particles[m * n + i]) over its corners c->visible marks, into c->colour
+ * and c->n_visible, as ct_colour_likelihood computes one particle's, but
+ * with each corner's patch centred on the nearest half pixel: the patch of
+ * a cell is read once, however many particles land in it. */
+void ct_particles_colour (const ct_binmap *map, const ct_pt *particles,
+    int np, int n, float h, const float *sqrt_refs, ct_colour_cells *c,
+    ct_hist_scratch *scratch);
+
 /* ---- box-level colour search (ct-meanshift.c) ---- */
 
 /* The box's Epanechnikov-weighted histogram with the colours of the ring
@@ -452,6 +494,7 @@ typedef struct {
   int *near_index;
   int *zone_index;
   ct_hist_scratch *hist;   /* three */
+  ct_colour_cells *cells;  /* scratch: eq. 9 for all the particles */
   float *box_scratch;      /* 2 * CT_HIST_BINS floats */
   ct_pt *near_corner;      /* scratch: the observed corners near one
                             * corner's particles */

@@ -30,6 +30,7 @@ typedef struct {
   double *shape_s;
   int *near_index, *zone_index;
   ct_hist_scratch hist[3];
+  ct_colour_cells cells;
   float box_scratch[2 * CT_HIST_BINS];
 } ct_worker;
 
@@ -87,11 +88,13 @@ worker_alloc (ct_worker *w, const ct_params *p)
       sizeof *w->shape_s);
   w->near_index = calloc (nf, sizeof *w->near_index);
   w->zone_index = calloc (nf, sizeof *w->zone_index);
+  bool cells = ct_colour_cells_alloc (&w->cells, p->n_particles,
+      p->n_corners);
   ct_step_ctx ctx = { p, NULL, w->occluders, 0, w->taken, 0, w->near,
-    w->near_index, w->zone_index, w->hist, w->box_scratch, w->near_corner,
-    w->shape_s };
+    w->near_index, w->zone_index, w->hist, &w->cells, w->box_scratch,
+    w->near_corner, w->shape_s };
   w->ctx = ctx;
-  return w->occluders && w->taken && w->near && w->near_corner
+  return cells && w->occluders && w->taken && w->near && w->near_corner
       && w->shape_s && w->near_index && w->zone_index;
 }
 
@@ -105,6 +108,7 @@ worker_release (ct_worker *w)
   free (w->shape_s);
   free (w->near_index);
   free (w->zone_index);
+  ct_colour_cells_release (&w->cells);
 }
 
 /* The pool's size for p: n_threads, or the cores for 0, and never more

@@ -55,6 +55,7 @@ ct_sources = files(
   'ct-meanshift.c',
   'ct-moving.c',
   'ct-params.c',
+  'ct-particle-colour.c',
   'ct-particles.c',
   'ct-pool.c',
   'ct-proposal.c',

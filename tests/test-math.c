@@ -234,6 +234,64 @@ START_TEST (test_colour_groups_match_single_patches)
 }
 END_TEST
 
+START_TEST (test_particles_colour_by_cell)
+{
+  /* ct_particles_colour reads a corner's patch once a cell: each particle's
+   * eq. 9 must be the bits ct_colour_likelihood gives at its corners moved
+   * to their nearest half pixels, for particles that share cells, particles
+   * at and past the edge, hidden corners, and a second call on other
+   * particles (the table must be left empty). */
+  enum { W = 48, H = 40, N = 5, NP = 60 };
+  static uint16_t bins[W * H];
+  static float refs[N * CT_HIST_BINS];
+  static ct_hist_scratch group[3], alone[3];
+  static ct_pt particles[NP * N];
+  ct_colour_cells cells;
+  ck_assert (ct_colour_cells_alloc (&cells, NP, N));
+  ct_rng r;
+  ct_rng_seed (&r, 5);
+  for (int i = 0; i < W * H; i++)
+    bins[i] = (uint16_t) ct_rng_below (&r, 30);
+  ct_binmap m = { W, H, bins, NULL, 0 };
+  for (int i = 0; i < N; i++) {
+    ct_patch_histogram (&m, (float) (ct_rng_uniform (&r) * W),
+        (float) (ct_rng_uniform (&r) * H), 4.0f, refs + i * CT_HIST_BINS);
+    ct_hist_sqrt (refs + i * CT_HIST_BINS);
+  }
+  for (int call = 0; call < 2; call++) {
+    /* Corners within a few pixels of one place each, so that cells are
+     * shared; corner 4 around the frame's corner. */
+    for (int k = 0; k < NP * N; k++) {
+      int i = k % N;
+      float cx = i == 4 ? 1.0f : 8.0f + 8.0f * i + 3.0f * call;
+      particles[k].x = cx + (float) (ct_rng_uniform (&r) * 3 - 1.5);
+      particles[k].y = (i == 4 ? 1.0f : 20.0f)
+          + (float) (ct_rng_uniform (&r) * 3 - 1.5);
+      cells.visible[k] = ct_rng_uniform (&r) < 0.85;
+    }
+    ct_particles_colour (&m, particles, NP, N, 3.5f, refs, &cells, group);
+    for (int p = 0; p < NP; p++) {
+      ct_pt at[N];
+      for (int i = 0; i < N; i++) {
+        at[i].x = floorf (particles[p * N + i].x * 2 + 0.5f) / 2;
+        at[i].y = floorf (particles[p * N + i].y * 2 + 0.5f) / 2;
+      }
+      int nv;
+      double want = ct_colour_likelihood (&m, at, cells.visible + p * N, N,
+          3.5f, refs, alone, &nv);
+      ck_assert_int_eq (cells.n_visible[p], nv);
+      ck_assert_msg (memcmp (&cells.colour[p], &want, sizeof want) == 0,
+          "call %d, particle %d: %.17g by cell, %.17g alone", call, p,
+          cells.colour[p], want);
+    }
+  }
+  for (int s = 0; s <= cells.mask; s++)
+    ck_assert (cells.keys[s] == CT_CELL_EMPTY);
+  assert_scratch_clear (&group[0]);
+  ct_colour_cells_release (&cells);
+}
+END_TEST
+
 /* ---- the box-level colour search ---- */
 
 /* A 60x60 map: background bin 1 with every fifth column bin 2, and a 12x12
@@ -883,6 +941,7 @@ math_suite (void)
   tcase_add_test (lik, test_sparse_bhattacharyya_matches_dense);
   tcase_add_test (lik, test_colour_likelihood_visible_only);
   tcase_add_test (lik, test_colour_groups_match_single_patches);
+  tcase_add_test (lik, test_particles_colour_by_cell);
   tcase_add_test (lik, test_shape_by_hand);
   tcase_add_test (lik, test_shape_sums_match_every_observation);
   tcase_add_test (lik, test_mixed_likelihood);

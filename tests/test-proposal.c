@@ -32,7 +32,7 @@ setup (void)
   ck_assert (ct_target_alloc (&tg, &params));
   ct_rng_seed (&rng, 1);
   ct_step_ctx c = { &params, &rng, occluders, 0, taken, 0, near_buf, near_idx,
-    zone_idx, hist, box_scratch, NULL, NULL };
+    zone_idx, hist, NULL, box_scratch, NULL, NULL };
   ctx = c;
   /* Four corners of a target moving right by 2 px a frame. */
   for (int i = 0; i < N_CORNERS; i++) {

@@ -18,6 +18,8 @@ extern "C" {
 
 /* The most threads ct_params.n_threads may ask for. */
 #define CT_MAX_THREADS 64
+/* The most corners ct_params.n_corners may ask for. */
+#define CT_MAX_CORNERS 32
 
 typedef enum {
   CT_ESTIMATE_MMSE, /* weighted mean of the particles (the paper's) */

@@ -1,0 +1,126 @@
+/* Eq. 9 for every particle of a target at once: each corner's patch is read
+ * once for each cell (a square half a pixel a side) its particles land in,
+ * not once for each particle. A corner's particles crowd a few pixels, and
+ * eq. 3 over a patch is most of a particle's cost. */
+#include "ct-private.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* Cells a pixel holds on each axis: a patch's centre moves by a quarter
+ * pixel at most on each. Whole pixels cost the filters a fifth less than
+ * halves, but PETS S2L1 0.02 of MOTA and of IDF1 over 24 seeds, where
+ * halves cost nothing measurable (docs/evaluation.md, "Eq. 9 once a
+ * cell"). */
+#define CELLS_PER_PX 2
+
+/* Past this (in cells), a patch lies wholly outside any frame the tracker
+ * takes, and every such centre (a NaN's too) shares one cell that weighs
+ * 0. */
+#define CELL_FAR 1.0e6f
+
+static int
+cell_coordinate (float v)
+{
+  float r = floorf (v * CELLS_PER_PX + 0.5f);
+  return r > -CELL_FAR && r < CELL_FAR ? (int) r : (int) -CELL_FAR;
+}
+
+bool
+ct_colour_cells_alloc (ct_colour_cells *c, int n_particles, int n_corners)
+{
+  int cap = 1;
+  while (cap < 2 * n_particles)
+    cap *= 2;
+  size_t np = (size_t) n_particles;
+  c->visible = malloc (np * (size_t) n_corners * sizeof *c->visible);
+  c->colour = malloc (np * sizeof *c->colour);
+  c->n_visible = malloc (np * sizeof *c->n_visible);
+  c->mask = cap - 1;
+  c->keys = malloc ((size_t) cap * sizeof *c->keys);
+  c->cell_of_slot = malloc ((size_t) cap * sizeof *c->cell_of_slot);
+  c->slots = malloc (np * sizeof *c->slots);
+  c->centres = malloc (np * sizeof *c->centres);
+  c->coef = malloc (np * sizeof *c->coef);
+  c->cell_of = malloc (np * sizeof *c->cell_of);
+  if (c->keys == NULL)
+    return false;
+  for (int s = 0; s < cap; s++)
+    c->keys[s] = CT_CELL_EMPTY;
+  return c->cell_of_slot && c->slots && c->centres && c->coef && c->cell_of
+      && c->visible && c->colour && c->n_visible;
+}
+
+void
+ct_colour_cells_release (ct_colour_cells *c)
+{
+  free (c->keys);
+  free (c->cell_of_slot);
+  free (c->slots);
+  free (c->centres);
+  free (c->coef);
+  free (c->cell_of);
+  free (c->visible);
+  free (c->colour);
+  free (c->n_visible);
+}
+
+/* The cell (x, y), in cells: its index into c->centres, added there if
+ * new. */
+static int
+cell_at (ct_colour_cells *c, int x, int y, int *n_cells)
+{
+  uint64_t key = (uint64_t) (uint32_t) x << 32 | (uint32_t) y;
+  uint32_t s = ((uint32_t) x * 0x9E3779B1u ^ (uint32_t) y * 0x85EBCA77u)
+      & (uint32_t) c->mask;
+  while (c->keys[s] != key) {
+    if (c->keys[s] == CT_CELL_EMPTY) {
+      int k = (*n_cells)++;
+      c->keys[s] = key;
+      c->cell_of_slot[s] = k;
+      c->slots[k] = s;
+      c->centres[k].x = (float) x / CELLS_PER_PX;
+      c->centres[k].y = (float) y / CELLS_PER_PX;
+      return k;
+    }
+    s = (s + 1) & (uint32_t) c->mask;
+  }
+  return c->cell_of_slot[s];
+}
+
+void
+ct_particles_colour (const ct_binmap *map, const ct_pt *particles, int np,
+    int n, float h, const float *sqrt_refs, ct_colour_cells *c,
+    ct_hist_scratch *scratch)
+{
+  const bool *visible = c->visible;
+  double *colour = c->colour;
+  int *n_visible = c->n_visible;
+  for (int m = 0; m < np; m++) {
+    colour[m] = 0.0;
+    n_visible[m] = 0;
+  }
+  for (int i = 0; i < n; i++) {
+    int n_cells = 0;
+    for (int m = 0; m < np; m++) {
+      size_t mi = (size_t) m * n + i;
+      if (visible[mi])
+        c->cell_of[m] = cell_at (c, cell_coordinate (particles[mi].x),
+            cell_coordinate (particles[mi].y), &n_cells);
+    }
+    ct_patch_coefficients (map, c->centres, n_cells, h,
+        sqrt_refs + (size_t) i * CT_HIST_BINS, scratch, c->coef);
+    for (int k = 0; k < n_cells; k++)
+      c->keys[c->slots[k]] = CT_CELL_EMPTY;
+    /* Each particle's sum in the corners' order, as ct_colour_likelihood
+     * adds one particle's. */
+    for (int m = 0; m < np; m++)
+      if (visible[(size_t) m * n + i]) {
+        colour[m] += c->coef[c->cell_of[m]];
+        n_visible[m]++;
+      }
+  }
+  for (int m = 0; m < np; m++)
+    if (n_visible[m] > 0)
+      colour[m] /= n_visible[m];
+}
