@@ -29,40 +29,37 @@ cell_coordinate (float v)
 bool
 ct_colour_cells_alloc (ct_colour_cells *c, int n_particles, int n_corners)
 {
-  int cap = 1;
-  while (cap < 2 * n_particles)
+  size_t cap = 1, np = (size_t) n_particles;
+  while (cap < 2 * np)
     cap *= 2;
-  size_t np = (size_t) n_particles;
-  c->visible = malloc (np * (size_t) n_corners * sizeof *c->visible);
-  c->colour = malloc (np * sizeof *c->colour);
-  c->n_visible = malloc (np * sizeof *c->n_visible);
-  c->mask = cap - 1;
-  c->keys = malloc ((size_t) cap * sizeof *c->keys);
-  c->cell_of_slot = malloc ((size_t) cap * sizeof *c->cell_of_slot);
-  c->slots = malloc (np * sizeof *c->slots);
-  c->centres = malloc (np * sizeof *c->centres);
-  c->coef = malloc (np * sizeof *c->coef);
-  c->cell_of = malloc (np * sizeof *c->cell_of);
-  if (c->keys == NULL)
+  /* One block, its arrays in order of alignment: doubles, the keys, the
+   * centres' floats, ints, then the marks. */
+  size_t doubles = 2 * np * sizeof (double), keys = cap * sizeof (uint64_t);
+  size_t centres = np * sizeof (ct_pt), ints = (3 * np + cap) * sizeof (int);
+  uint8_t *at = c->block = malloc (doubles + keys + centres + ints
+      + np * (size_t) n_corners * sizeof (bool));
+  if (at == NULL)
     return false;
-  for (int s = 0; s < cap; s++)
+  c->colour = (double *) at;
+  c->coef = c->colour + np;
+  c->keys = (uint64_t *) (at + doubles);
+  c->centres = (ct_pt *) (at + doubles + keys);
+  c->n_visible = (int *) (at + doubles + keys + centres);
+  c->slots = c->n_visible + np;
+  c->cell_of = c->slots + np;
+  c->cell_of_slot = c->cell_of + np;
+  c->visible = (bool *) (at + doubles + keys + centres + ints);
+  c->mask = (int) cap - 1;
+  for (size_t s = 0; s < cap; s++)
     c->keys[s] = CT_CELL_EMPTY;
-  return c->cell_of_slot && c->slots && c->centres && c->coef && c->cell_of
-      && c->visible && c->colour && c->n_visible;
+  return true;
 }
 
 void
 ct_colour_cells_release (ct_colour_cells *c)
 {
-  free (c->keys);
-  free (c->cell_of_slot);
-  free (c->slots);
-  free (c->centres);
-  free (c->coef);
-  free (c->cell_of);
-  free (c->visible);
-  free (c->colour);
-  free (c->n_visible);
+  free (c->block);
+  c->block = NULL;
 }
 
 /* The cell (x, y), in cells: its index into c->centres, added there if

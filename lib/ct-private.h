@@ -203,6 +203,7 @@ typedef struct {
   int *cell_of_slot, *slots, *cell_of;
   ct_pt *centres;
   double *coef;
+  void *block;        /* the one allocation the arrays share */
 } ct_colour_cells;
 
 /* An empty slot's key: the cell (INT32_MIN, INT32_MIN)'s, which no centre
