@@ -30,12 +30,41 @@ ct_find_feature (const ct_observation *obs, uint32_t id)
 }
 
 bool
-ct_in_occlusion (const ct_step_ctx *ctx, float x, float y)
+ct_in_boxes (const ct_box *boxes, int n, float x, float y)
 {
-  for (int i = 0; i < ctx->n_occluders; i++)
-    if (ct_box_contains (&ctx->occluders[i], x, y))
+  for (int i = 0; i < n; i++)
+    if (ct_box_contains (&boxes[i], x, y))
       return true;
   return false;
+}
+
+bool
+ct_in_occlusion (const ct_step_ctx *ctx, float x, float y)
+{
+  return ct_in_boxes (ctx->occluders, ctx->n_occluders, x, y);
+}
+
+int
+ct_occluders_reaching (ct_step_ctx *ctx, ct_box region)
+{
+  /* Slack of a pixel and more than the rounding of a far edge, which is
+   * a sum of floats; a NaN edge fails every comparison and keeps the
+   * box. */
+  float x1 = region.x + region.w, y1 = region.y + region.h;
+  float sx = 1.0f + 1e-5f * (fabsf (region.x) + fabsf (x1));
+  float sy = 1.0f + 1e-5f * (fabsf (region.y) + fabsf (y1));
+  float x0 = region.x - sx, y0 = region.y - sy;
+  x1 += sx;
+  y1 += sy;
+  int n = 0;
+  for (int i = 0; i < ctx->n_occluders; i++) {
+    ct_box b = ctx->occluders[i];
+    if (b.x > x1 || b.y > y1 || b.x + b.w < x0 || b.y + b.h < y0)
+      continue;
+    ctx->occluders[i] = ctx->occluders[n];
+    ctx->occluders[n++] = b;
+  }
+  return n;
 }
 
 /* A feature is free for a corner when no other corner, of this target or of

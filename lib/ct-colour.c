@@ -5,18 +5,28 @@
 #include <math.h>
 #include <string.h>
 
-/* Marks bin u as touched by the patch being summed in s. */
-static inline void
-hist_mark (ct_hist_scratch *s, uint16_t u)
+/* The support of a reference given as roots (ct_hist_sqrt), into sup. */
+static void
+support_of (const float *sqrt_ref, ct_hist_support *sup)
 {
-  s->seen[u >> 6] |= (uint64_t) 1 << (u & 63);
+  int n = 0;
+  for (int u = 0; u < CT_HIST_BINS; u++) {
+    if (sqrt_ref[u] > 0.0f) {
+      sup->root[n] = sqrt_ref[u];
+      sup->place[u] = (uint16_t) n++;
+    } else {
+      sup->place[u] = (uint16_t) (CT_HIST_BINS + (u & (CT_HIST_SPILL - 1)));
+    }
+  }
+  sup->n = n;
 }
 
-/* Visits every pixel of the patch with its kernel weight; returns the sum of
+/* Visits every pixel of the patch with its kernel weight, adding it to
+ * sums at its bin's place (place NULL: at its bin); returns the sum of
  * weights, the 1 / C_h of eq. 3. */
 static float
-accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
-    ct_hist_scratch *scratch)
+accumulate (const ct_binmap *map, float cx, float cy, float h, float *sums,
+    const uint16_t *place)
 {
   int y0 = (int) ceilf (cy - h), y1 = (int) floorf (cy + h);
   int x0 = (int) ceilf (cx - h), x1 = (int) floorf (cx + h);
@@ -30,14 +40,11 @@ accumulate (const ct_binmap *map, float cx, float cy, float h, float *dense,
     const uint16_t *row = map->bins + (size_t) y * map->width;
     /* Every row spans the disc's square, its corners weighed 0: a row of
      * one length is a loop the branch predictor learns, where the disc's
-     * chord changed length every row, and adding 0 changes no sum (nor
-     * eq. 9's, for a bin only they mark). */
+     * chord changed length every row, and adding 0 changes no sum. */
     for (int x = x0; x <= x1; x++) {
       float k = ct_epanechnikov (((x - cx) * (x - cx) + dy2) * inv_h2);
       uint16_t u = row[x];
-      if (scratch != NULL)
-        hist_mark (scratch, u);
-      dense[u] += k;
+      sums[place != NULL ? place[u] : u] += k;
       total += k;
     }
   }
@@ -171,12 +178,10 @@ row_weights (const patch_square *q, float dy2, int lo, int hi, float inv_h2,
 /* Pixel j of a row of a patch's square (row: its bins from the square's
  * first column; k: its weights), as accumulate adds it. */
 static inline void
-add_pixel (const uint16_t *row, const float *k, int j, ct_hist_scratch *s,
-    float *total)
+add_pixel (const uint16_t *row, const float *k, int j, const uint16_t *place,
+    float *sums, float *total)
 {
-  uint16_t u = row[j];
-  hist_mark (s, u);
-  s->dense[u] += k[j];
+  sums[place[row[j]]] += k[j];
   *total += k[j];
 }
 
@@ -195,8 +200,11 @@ row_of (const ct_binmap *map, const patch_square *q, int r, float *dy2)
  * patch, GCC kept the sums in memory and the loop ran at half the speed. */
 static void
 accumulate_group (const ct_binmap *map, const patch_square *q, int count,
-    int side, float h, ct_hist_scratch *s, float *total)
+    int side, float h, const ct_hist_support **sup, ct_hist_scratch *s,
+    float *total)
 {
+  const uint16_t *pa = sup[0]->place, *pb = sup[1]->place;
+  const uint16_t *pc = sup[count - 1]->place;
   float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f, tc = 0.0f;
   float ka[CT_PATCH_SIDE_MAX], kb[CT_PATCH_SIDE_MAX], kc[CT_PATCH_SIDE_MAX];
   for (int r = 0; r < side; r++) {
@@ -210,14 +218,14 @@ accumulate_group (const ct_binmap *map, const patch_square *q, int count,
       const uint16_t *rc = row_of (map, &q[2], r, &dyc2);
       row_weights (&q[2], dyc2, lo, hi, inv_h2, kc);
       for (int j = lo; j <= hi; j++) {
-        add_pixel (ra, ka, j, &s[0], &ta);
-        add_pixel (rb, kb, j, &s[1], &tb);
-        add_pixel (rc, kc, j, &s[2], &tc);
+        add_pixel (ra, ka, j, pa, s[0].sums, &ta);
+        add_pixel (rb, kb, j, pb, s[1].sums, &tb);
+        add_pixel (rc, kc, j, pc, s[2].sums, &tc);
       }
     } else {
       for (int j = lo; j <= hi; j++) {
-        add_pixel (ra, ka, j, &s[0], &ta);
-        add_pixel (rb, kb, j, &s[1], &tb);
+        add_pixel (ra, ka, j, pa, s[0].sums, &ta);
+        add_pixel (rb, kb, j, pb, s[1].sums, &tb);
       }
     }
   }
@@ -226,48 +234,55 @@ accumulate_group (const ct_binmap *map, const patch_square *q, int count,
   total[2] = tc;
 }
 
-/* Eq. 9 from a patch's sums in s, which it leaves zeroed: sum_u
- * sqrt (p_u / total) sqrt (q_u), one root a bin, the reference's taken once
- * a frame, and the normalisation once a patch. A bin marked by weights of 0
- * only adds exactly 0. */
+/* Eq. 9 from a patch's sums in s by the places of sup, which it leaves
+ * zeroed: sum_u sqrt (p_u / total) sqrt (q_u) over the reference's support,
+ * in bin order, the reference's roots taken once a frame and the
+ * normalisation once a patch. A bin outside the support would add
+ * exactly 0, and one inside it that no pixel touched adds exactly 0, so
+ * the sum is the one over the bins both hold. */
 static double
-coefficient (ct_hist_scratch *s, float total, const float *sqrt_ref)
+coefficient (ct_hist_scratch *s, const ct_hist_support *sup, float total)
 {
   float rho = 0.0f;
-  for (int w = 0; w < CT_HIST_BINS / 64; w++) {
-    uint64_t bits = s->seen[w];
-    s->seen[w] = 0;
-    while (bits != 0) {
-      int u = w * 64 + __builtin_ctzll (bits);
-      bits &= bits - 1;
-      rho += sqrtf (s->dense[u]) * sqrt_ref[u];
-      s->dense[u] = 0.0f;
-    }
+  for (int p = 0; p < sup->n; p++) {
+    rho += sqrtf (s->sums[p]) * sup->root[p];
+    s->sums[p] = 0.0f;
   }
+  for (int k = 0; k < CT_HIST_SPILL; k++)
+    s->sums[CT_HIST_BINS + k] = 0.0f;
   return total > 0.0f ? rho / sqrtf (total) : 0.0;
+}
+
+static double
+patch_coefficient (const ct_binmap *map, float cx, float cy, float h,
+    const ct_hist_support *sup, ct_hist_scratch *s)
+{
+  return coefficient (s, sup, accumulate (map, cx, cy, h, s->sums,
+          sup->place));
 }
 
 double
 ct_patch_bhattacharyya (const ct_binmap *map, float cx, float cy, float h,
     const float *sqrt_ref, ct_hist_scratch *s)
 {
-  return coefficient (s, accumulate (map, cx, cy, h, s->dense, s), sqrt_ref);
+  support_of (sqrt_ref, &s->support);
+  return patch_coefficient (map, cx, cy, h, &s->support, s);
 }
 
-/* The coefficients of the n patches waiting in q into out[at[g]]; n
- * becomes 0. */
+/* The coefficients of the n patches waiting in q, each against its
+ * reference's support sup[g], into out[at[g]]; n becomes 0. */
 static void
 flush (const ct_binmap *map, patch_square *q, int *n, int side, float h,
-    const float **refs, ct_hist_scratch *s, double *out, const int *at)
+    const ct_hist_support **sup, ct_hist_scratch *s, double *out,
+    const int *at)
 {
   if (*n == 1) {
-    out[at[0]] = ct_patch_bhattacharyya (map, q[0].cx, q[0].cy, h, refs[0],
-        s);
+    out[at[0]] = patch_coefficient (map, q[0].cx, q[0].cy, h, sup[0], s);
   } else if (*n > 1) {
     float total[3];
-    accumulate_group (map, q, *n, side, h, s, total);
+    accumulate_group (map, q, *n, side, h, sup, s, total);
     for (int g = 0; g < *n; g++)
-      out[at[g]] = coefficient (&s[g], total[g], refs[g]);
+      out[at[g]] = coefficient (&s[g], sup[g], total[g]);
   }
   *n = 0;
 }
@@ -275,7 +290,8 @@ flush (const ct_binmap *map, patch_square *q, int *n, int side, float h,
 /* The coefficient of each patch centred at centres[k] (visible[k], where
  * visible is given) against the reference at sqrt_refs + k * ref_stride,
  * into out[k]. Patches inside the frame are read in threes; one at the
- * frame's edge alone. */
+ * frame's edge alone. One reference (a stride of 0) has its support taken
+ * once; otherwise each patch's is taken into the scratch it is summed in. */
 static void
 coefficients (const ct_binmap *map, const ct_pt *centres, const bool *visible,
     int n, float h, const float *sqrt_refs, size_t ref_stride,
@@ -283,24 +299,31 @@ coefficients (const ct_binmap *map, const ct_pt *centres, const bool *visible,
 {
   int side = 2 * (int) ceilf (h) + 1, waiting = 0, at[3];
   patch_square q[3];
-  const float *refs[3];
+  const ct_hist_support *sup[3];
   if (scratch[0].span_h != h)
     spans_for (h, side, &scratch[0]);
+  if (ref_stride == 0) {
+    support_of (sqrt_refs, &scratch[0].support);
+    sup[0] = sup[1] = sup[2] = &scratch[0].support;
+  }
   for (int k = 0; k < n; k++) {
     if (visible != NULL && !visible[k])
       continue;
-    const float *ref = sqrt_refs + (size_t) k * ref_stride;
+    if (ref_stride != 0) {
+      support_of (sqrt_refs + (size_t) k * ref_stride,
+          &scratch[waiting].support);
+      sup[waiting] = &scratch[waiting].support;
+    }
     if (square_of (map, centres[k].x, centres[k].y, h, side, &q[waiting])) {
-      at[waiting] = k;
-      refs[waiting++] = ref;
+      at[waiting++] = k;
       if (waiting == 3)
-        flush (map, q, &waiting, side, h, refs, scratch, out, at);
+        flush (map, q, &waiting, side, h, sup, scratch, out, at);
       continue;
     }
-    out[k] = ct_patch_bhattacharyya (map, centres[k].x, centres[k].y, h, ref,
-        scratch);
+    out[k] = patch_coefficient (map, centres[k].x, centres[k].y, h,
+        sup[waiting], &scratch[waiting]);
   }
-  flush (map, q, &waiting, side, h, refs, scratch, out, at);
+  flush (map, q, &waiting, side, h, sup, scratch, out, at);
 }
 
 void

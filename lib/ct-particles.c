@@ -52,7 +52,8 @@ prior_window (const ct_target *tg, const ct_params *p)
   return window + p->window_margin * p->sigma;
 }
 
-/* Draws every particle into tg->spare, its log q into tg->logq. */
+/* Draws every particle into tg->spare, and with proposal_correction its
+ * log q into tg->logq. */
 static void
 propose (ct_target *tg, const ct_params *p, ct_rng *rng)
 {
@@ -60,9 +61,9 @@ propose (ct_target *tg, const ct_params *p, ct_rng *rng)
   for (int m = 0; m < p->n_particles; m++) {
     double lq = 0.0;
     for (int i = 0; i < n; i++)
-      lq += ct_proposal_draw (&tg->proposal[i],
-          tg->particles[(size_t) m * n + i], rng,
-          &tg->spare[(size_t) m * n + i]);
+      ct_proposal_draw (&tg->proposal[i], tg->particles[(size_t) m * n + i],
+          rng, &tg->spare[(size_t) m * n + i],
+          p->proposal_correction ? &lq : NULL);
     tg->logq[m] = lq;
   }
 }
@@ -102,8 +103,9 @@ weigh (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
   fill_bins_in (obs, spread, h);
 
   ct_colour_cells *cells = ctx->cells;
+  int n_near = ct_occluders_reaching (ctx, spread);
   for (size_t k = 0; k < total; k++)
-    cells->visible[k] = !ct_in_occlusion (ctx, tg->spare[k].x,
+    cells->visible[k] = !ct_in_boxes (ctx->occluders, n_near, tg->spare[k].x,
         tg->spare[k].y);
   ct_particles_colour (obs->map, tg->spare, np, n, h, tg->ref, cells,
       ctx->hist);

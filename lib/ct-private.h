@@ -119,15 +119,27 @@ void ct_binmap_new_frame (ct_binmap *map);
  * most 64. */
 #define CT_PATCH_SIDE_MAX (2 * 64 + 1)
 
-/* Scratch for one patch histogram: a dense 512-bin array kept zero between
- * uses, and a bit for each bin a pixel touched, so that a patch costs its
- * pixels and the bins it touched, not 512 roots. Every pixel sets its bit,
- * with no test: a list of the bins first touched made each pixel wait on
- * its bin's sum (to tell whether it was the first) and on the list's
- * length (docs/evaluation.md, "Eq. 3's touched bins as bits"). */
+/* A reference's support: its bins of weight above 0, in bin order, and
+ * for each of the 512 bins its place in that list. A bin outside it goes to
+ * one of CT_HIST_SPILL places past the list, by its low bits: its sum meets
+ * a root of 0, so it is summed and thrown away, and spreading the spilled
+ * pixels keeps their adds from waiting on one another. */
+#define CT_HIST_SPILL 8
+
 typedef struct {
-  float dense[CT_HIST_BINS];
-  uint64_t seen[CT_HIST_BINS / 64];
+  uint16_t place[CT_HIST_BINS];
+  float root[CT_HIST_BINS];   /* the reference's root at each place */
+  int n;
+} ct_hist_support;
+
+/* Scratch for one patch histogram: its sums by place of the reference's
+ * support, kept zero between uses, so that a pixel is one add at its bin's
+ * place and eq. 9 reads only the support: no mark of the bins a pixel
+ * touched (a bit a bin cost six instructions a pixel, half the loop;
+ * docs/evaluation.md, "Eq. 3 by the reference's support"). */
+typedef struct {
+  float sums[CT_HIST_BINS + CT_HIST_SPILL];
+  ct_hist_support support;
   /* ct_colour_likelihood's, in the first of its scratches: the columns of
    * each row of a patch's square that can weigh more than 0, for the
    * radius span_h (0 until computed). */
@@ -347,9 +359,11 @@ typedef struct {
   float var;    /* per coordinate */
 } ct_corner_proposal;
 
-/* Draws one corner from its proposal and returns log q of the draw. */
-double ct_proposal_draw (const ct_corner_proposal *pr, ct_pt prev,
-    ct_rng *rng, ct_pt *out);
+/* Draws one corner from its proposal into out and adds log q of the draw
+ * to *log_q, unless log_q is NULL: a log a corner is most of a draw's
+ * cost, and only proposal_correction reads it. */
+void ct_proposal_draw (const ct_corner_proposal *pr, ct_pt prev,
+    ct_rng *rng, ct_pt *out, double *log_q);
 
 /* log of the 2-D isotropic Gaussian density N(d; 0, var I) at offset d. */
 double ct_log_gauss2 (double dx, double dy, double var);
@@ -487,7 +501,7 @@ ct_status ct_camera_motion (ct_klt *klt, float *scratch, ct_pt *out,
 typedef struct {
   const ct_params *p;
   ct_rng *rng;             /* the target's own */
-  const ct_box *occluders; /* other targets' boxes: the occlusion areas O */
+  ct_box *occluders;       /* other targets' boxes: the occlusion areas O */
   int n_occluders;
   const uint32_t *taken;   /* feature ids other targets' corners hold */
   int n_taken;
@@ -552,6 +566,14 @@ const ct_klt_feature *ct_find_feature (const ct_observation *obs,
 
 /* True when (x, y) lies in another target's box, an occlusion area O. */
 bool ct_in_occlusion (const ct_step_ctx *ctx, float x, float y);
+
+/* Moves the occlusion areas that reach region to the front of
+ * ctx->occluders and returns their count: a point of region lies in an
+ * occlusion area exactly when it lies in one of those. */
+int ct_occluders_reaching (ct_step_ctx *ctx, ct_box region);
+
+/* True when (x, y) lies in one of the first n boxes. */
+bool ct_in_boxes (const ct_box *boxes, int n, float x, float y);
 
 /* True when a corner of tg (its first n) or of another target holds id. */
 bool ct_feature_taken (const ct_target *tg, int n, const ct_step_ctx *ctx,

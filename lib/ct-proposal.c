@@ -10,9 +10,9 @@ ct_log_gauss2 (double dx, double dy, double var)
   return -(dx * dx + dy * dy) / (2.0 * var) - log (2.0 * M_PI * var);
 }
 
-double
+void
 ct_proposal_draw (const ct_corner_proposal *pr, ct_pt prev, ct_rng *rng,
-    ct_pt *out)
+    ct_pt *out, double *log_q)
 {
   double sd = sqrt (pr->var);
   double nx = ct_rng_gaussian (rng) * sd, ny = ct_rng_gaussian (rng) * sd;
@@ -23,7 +23,8 @@ ct_proposal_draw (const ct_corner_proposal *pr, ct_pt prev, ct_rng *rng,
   }
   out->x = (float) (mx + nx);
   out->y = (float) (my + ny);
-  return ct_log_gauss2 (nx, ny, pr->var);
+  if (log_q != NULL)
+    *log_q += ct_log_gauss2 (nx, ny, pr->var);
 }
 
 bool

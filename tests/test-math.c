@@ -104,14 +104,13 @@ START_TEST (test_patch_at_frame_edge)
 }
 END_TEST
 
-/* A patch's scratch is left as it was found: every sum 0, every bit clear. */
+/* A patch's scratch is left as it was found: every sum 0, the spilled
+ * ones too. */
 static void
 assert_scratch_clear (const ct_hist_scratch *s)
 {
-  for (int u = 0; u < CT_HIST_BINS; u++)
-    ck_assert_float_eq (s->dense[u], 0.0f);
-  for (int w = 0; w < CT_HIST_BINS / 64; w++)
-    ck_assert_uint_eq (s->seen[w], 0);
+  for (int u = 0; u < CT_HIST_BINS + CT_HIST_SPILL; u++)
+    ck_assert_float_eq (s->sums[u], 0.0f);
 }
 
 START_TEST (test_sparse_bhattacharyya_matches_dense)
@@ -140,9 +139,9 @@ START_TEST (test_sparse_bhattacharyya_matches_dense)
     ck_assert_double_eq_tol (got, want, 1e-5);
   }
   assert_scratch_clear (&scratch);
-  /* A patch holding every one of the 512 bins marks every word of the
-   * scratch's bits, the last bin's the top bit of the last word, and each
-   * must be read and cleared. */
+  /* A patch holding every one of the 512 bins against a reference that
+   * holds them all: a support of 512 places, the last bin's at the last,
+   * and no spill. */
   enum { S = 64 };
   static uint16_t all[S * S];
   for (int i = 0; i < S * S; i++)
@@ -228,9 +227,8 @@ START_TEST (test_colour_groups_match_single_patches)
         "trial %d, radius %g: %.17g read together, %.17g alone", trial,
         (double) h, got, want);
   }
-  for (int u = 0; u < CT_HIST_BINS; u++)
-    ck_assert (group[0].dense[u] == 0.0f && group[1].dense[u] == 0.0f
-        && group[2].dense[u] == 0.0f);
+  for (int g = 0; g < 3; g++)
+    assert_scratch_clear (&group[g]);
 }
 END_TEST
 
@@ -822,13 +820,18 @@ proposal_moments (ct_corner_mode mode, float mx, float my, float var, ct_pt prev
     float want_x, float want_y)
 {
   ct_corner_proposal pr = { mode, mx, my, var };
-  ct_rng r;
+  ct_rng r, r_plain;
   ct_rng_seed (&r, 21);
+  ct_rng_seed (&r_plain, 21);
   enum { N = 40000 };
   double sx = 0, sy = 0, sxx = 0;
   for (int i = 0; i < N; i++) {
-    ct_pt out;
-    double lq = ct_proposal_draw (&pr, prev, &r, &out);
+    ct_pt out, plain;
+    double lq = 0.0;
+    ct_proposal_draw (&pr, prev, &r, &out, &lq);
+    /* Without log q, the same draw. */
+    ct_proposal_draw (&pr, prev, &r_plain, &plain, NULL);
+    ck_assert (out.x == plain.x && out.y == plain.y);
     double dx = out.x - want_x, dy = out.y - want_y;
     ck_assert_double_eq_tol (lq, ct_log_gauss2 (dx, dy, var), 1e-3);
     sx += out.x;
