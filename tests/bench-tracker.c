@@ -3,8 +3,10 @@
  * filters on 1 and on 2 threads in the same run: the cost of a target beyond
  * the first is what the shared KLT pass saves, and the second thread's gain
  * is the rest. The tracks are the same on both (test-threads). Each row
- * is the fastest of three runs.
- * Usage: bench-tracker [frames]   (default 60; the first 10 are warm-up) */
+ * is the fastest of its runs in several rounds, every row run once a round.
+ * Usage: bench-tracker [frames [rounds]]   (default 60 frames, the first 10
+ * warm-up, and 3 rounds) */
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -38,21 +40,12 @@ measure_once (scene *s, int n_targets, int n_threads, int frames)
   return t;
 }
 
-/* The fastest of ROUNDS runs: the machine's other load only adds, and one
- * slow run of the one target's row moved every ratio by a third. The
- * tracks, and so the error, are the same in every run. */
-enum { ROUNDS = 3 };
-
+/* The faster of two runs of one configuration: the machine's other load
+ * only adds. The tracks, and so the error, are the same in every run. */
 static timing
-measure (scene *s, int n_targets, int n_threads, int frames)
+faster (timing a, timing b)
 {
-  timing best = measure_once (s, n_targets, n_threads, frames);
-  for (int k = 1; k < ROUNDS; k++) {
-    timing t = measure_once (s, n_targets, n_threads, frames);
-    if (t.klt + t.filter < best.klt + best.filter)
-      best = t;
-  }
-  return best;
+  return b.klt + b.filter < a.klt + a.filter ? b : a;
 }
 
 static scene *
@@ -75,37 +68,64 @@ grid (int width, int height, int n_targets)
   return s;
 }
 
+enum { N_SIZES = 2, N_COUNTS = 6 };
+
+static const int sizes[N_SIZES][2] = { { 352, 288 }, { 768, 576 } };
+static const int counts[N_COUNTS] = { 1, 2, 4, 8, 16, 32 };
+
+/* The smaller size's rows: enough to see that the ratios hold there. */
+static bool
+measured (int z, int c)
+{
+  return z == 1 || counts[c] == 1 || counts[c] == 4 || counts[c] == 16;
+}
+
 int
 main (int argc, char **argv)
 {
   int frames = argc > 1 ? atoi (argv[1]) : 60;
-  if (frames < 20) {
-    fprintf (stderr, "bench-tracker: at least 20 frames\n");
+  int rounds = argc > 2 ? atoi (argv[2]) : 3;
+  if (frames < 20 || rounds < 1) {
+    fprintf (stderr, "bench-tracker: at least 20 frames and 1 round\n");
     return 2;
   }
   printf ("cornertrack tracker, %d frames per row (10 warm-up), 8 corners, "
-      "160 particles; the filters on 1 and on 2 threads\n\n", frames);
+      "160 particles; the filters on 1 and on 2 threads; each row the "
+      "fastest of %d rounds\n\n", frames, rounds);
+  /* Every row once a round, in turn, rather than each row's runs one after
+   * another: a slow minute of the shared machine then costs one run of
+   * every row, where it took all the runs of one, and the ratios to the
+   * one target's row moved with it (docs/evaluation.md, "Eq. 3 by the
+   * reference's support"). */
+  static timing best[N_SIZES][N_COUNTS][2];
+  for (int k = 0; k < rounds; k++)
+    for (int z = 0; z < N_SIZES; z++)
+      for (int c = 0; c < N_COUNTS; c++) {
+        if (!measured (z, c))
+          continue;
+        int n = counts[c];
+        scene *s = grid (sizes[z][0], sizes[z][1], n);
+        for (int th = 0; th < 2; th++) {
+          timing t = measure_once (s, n, th + 1, frames);
+          best[z][c][th] = k == 0 ? t : faster (best[z][c][th], t);
+        }
+        scene_free (s);
+      }
   printf ("| size | targets | KLT ms | filter ms, 1 thread | filter ms, 2 "
       "threads | total ms, 1 thread | total ms, 2 threads | total / 1 "
       "target's, 2 threads | mean centre error px |\n");
   printf ("|---|---|---|---|---|---|---|---|---|\n");
-  int sizes[2][2] = { { 352, 288 }, { 768, 576 } };
-  int counts[] = { 1, 2, 4, 8, 16, 32 };
-  for (int z = 0; z < 2; z++) {
-    double one = 0.0;
-    for (int c = 0; c < 6; c++) {
-      int n = counts[c];
-      if (z == 0 && n != 1 && n != 4 && n != 16)
+  for (int z = 0; z < N_SIZES; z++) {
+    const timing *one = &best[z][0][1];
+    for (int c = 0; c < N_COUNTS; c++) {
+      if (!measured (z, c))
         continue;
-      scene *s = grid (sizes[z][0], sizes[z][1], n);
-      timing a = measure (s, n, 1, frames), b = measure (s, n, 2, frames);
-      scene_free (s);
-      double klt = (a.klt + b.klt) / 2, total2 = b.klt + b.filter;
-      if (n == 1)
-        one = total2;
+      const timing *a = &best[z][c][0], *b = &best[z][c][1];
+      double total2 = b->klt + b->filter;
       printf ("| %dx%d | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | "
-          "%.2f |\n", sizes[z][0], sizes[z][1], n, klt, a.filter, b.filter,
-          a.klt + a.filter, total2, total2 / one, b.error);
+          "%.2f |\n", sizes[z][0], sizes[z][1], counts[c],
+          (a->klt + b->klt) / 2, a->filter, b->filter, a->klt + a->filter,
+          total2, total2 / (one->klt + one->filter), b->error);
     }
   }
   return 0;
