@@ -79,6 +79,7 @@ enum
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
   PROP_INTERVAL,
+  PROP_STATS,
 };
 
 #define DEFAULT_INTERVAL 1
@@ -97,6 +98,10 @@ struct _GstCornerTrackDetect
   ct_detector *detector;
   ct_format format;
   guint64 n_buffers;    /* since start or the last flush */
+
+  /* Counters since start, written by the streaming thread under the object
+   * lock, read by the stats property. */
+  guint64 frames, detected, busy_ns;
 };
 
 static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
@@ -140,6 +145,9 @@ gst_corner_track_detect_start (GstBaseTransform * trans)
     return FALSE;
   }
   self->n_buffers = 0;
+  GST_OBJECT_LOCK (self);
+  self->frames = self->detected = self->busy_ns = 0;
+  GST_OBJECT_UNLOCK (self);
   return TRUE;
 }
 
@@ -194,9 +202,14 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
 
   /* A buffer it skips carries no meta at all, which cornertrack tracks by
    * its corners alone. */
-  if (self->n_buffers++ % interval != 0)
+  if (self->n_buffers++ % interval != 0) {
+    GST_OBJECT_LOCK (self);
+    self->frames++;
+    GST_OBJECT_UNLOCK (self);
     return GST_FLOW_OK;
+  }
 
+  gint64 t0 = g_get_monotonic_time ();
   ct_error err;
   ct_frame f = gst_corner_track_frame_view (vf, self->format);
   if (ct_detector_set_params (self->detector, &p, &err) != CT_OK
@@ -216,6 +229,11 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
   }
   gst_corner_track_add_detector_meta (vf->buffer, type, (guint) n);
   GST_LOG_OBJECT (self, "%d objects", n);
+  GST_OBJECT_LOCK (self);
+  self->frames++;
+  self->detected++;
+  self->busy_ns += (guint64) (g_get_monotonic_time () - t0) * 1000;
+  GST_OBJECT_UNLOCK (self);
   if (post)
     post_boxes (self, vf->buffer, o, n);
   return GST_FLOW_OK;
@@ -328,6 +346,12 @@ gst_corner_track_detect_get_property (GObject * object, guint prop_id,
       break;
     case PROP_INTERVAL:
       g_value_set_uint (value, self->interval);
+      break;
+    case PROP_STATS:
+      g_value_take_boxed (value, gst_structure_new ("cornertrackdetect-stats",
+              "frames", G_TYPE_UINT64, self->frames,
+              "detected-frames", G_TYPE_UINT64, self->detected,
+              "process-time", G_TYPE_UINT64, self->busy_ns, NULL));
       break;
     default:
       G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
@@ -499,6 +523,19 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
       g_param_spec_uint ("interval", "Interval",
           "Run on every n-th buffer only; the others pass without meta", 1,
           1000, DEFAULT_INTERVAL, DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:stats:
+   *
+   * Counters since start: `frames` (buffers seen), `detected-frames` (the
+   * buffers it ran on, every #GstCornerTrackDetect:interval-th) and
+   * `process-time` (nanoseconds spent detecting them and writing their
+   * meta), so that an application can weigh the detector's share of a
+   * pipeline's time beside `cornertrack`'s own `stats`.
+   */
+  g_object_class_install_property (gobject_class, PROP_STATS,
+      g_param_spec_boxed ("stats", "Statistics",
+          "Frames and processing time since start", GST_TYPE_STRUCTURE,
+          G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
 
   gst_element_class_set_static_metadata (element_class,
       "Motion detector", "Filter/Analyzer/Video",

@@ -159,6 +159,21 @@ GST_START_TEST (test_interval)
     g_list_free (metas);
     gst_buffer_unref (out);
   }
+  /* Its stats count the 126 buffers, the 63 it ran on, and their time. */
+  GstStructure *stats = NULL;
+  GstElement *detect = gst_harness_find_element (h, "cornertrackdetect");
+  g_object_get (detect, "stats", &stats, NULL);
+  gst_object_unref (detect);
+  fail_unless (stats != NULL);
+  guint64 frames = 0, detected = 0, busy = 0;
+  fail_unless (gst_structure_get_uint64 (stats, "frames", &frames));
+  fail_unless (gst_structure_get_uint64 (stats, "detected-frames",
+          &detected));
+  fail_unless (gst_structure_get_uint64 (stats, "process-time", &busy));
+  fail_unless_equals_uint64 (frames, 126);
+  fail_unless_equals_uint64 (detected, 63);
+  fail_unless (busy > 0);
+  gst_structure_free (stats);
   gst_harness_teardown (h);
 }
 

@@ -505,20 +505,26 @@ run_pipeline (eval * ev)
 static int
 report (eval * ev, const gchar * output, gdouble seconds, gboolean quiet)
 {
-  GstStructure *stats = NULL;
+  GstStructure *stats = NULL, *detect_stats = NULL;
   g_object_get (ev->tracker, "stats", &stats, NULL);
+  if (ev->detector != NULL)
+    g_object_get (ev->detector, "stats", &detect_stats, NULL);
   gst_element_set_state (ev->pipeline, GST_STATE_NULL);
   if (fclose (ev->out) != 0)
     ev->write_failed = TRUE;
   ev->out = NULL;
 
-  guint64 frames = 0, busy = 0, klt = 0, filter = 0;
+  guint64 frames = 0, busy = 0, klt = 0, filter = 0, detect = 0;
   if (stats != NULL) {
     gst_structure_get_uint64 (stats, "frames", &frames);
     gst_structure_get_uint64 (stats, "process-time", &busy);
     gst_structure_get_uint64 (stats, "klt-time", &klt);
     gst_structure_get_uint64 (stats, "filter-time", &filter);
     gst_structure_free (stats);
+  }
+  if (detect_stats != NULL) {
+    gst_structure_get_uint64 (detect_stats, "process-time", &detect);
+    gst_structure_free (detect_stats);
   }
   if (ev->failed)
     return 1;
@@ -533,6 +539,12 @@ report (eval * ev, const gchar * output, gdouble seconds, gboolean quiet)
         busy > 0 ? frames / (busy / 1e9) : 0.0,
         frames ? klt / 1e6 / frames : 0.0,
         frames ? filter / 1e6 / frames : 0.0, ev->written, output);
+  /* The two elements' own time, decoding left out, as the peers of the
+   * protocol "no initial boxes" are timed. */
+  if (!quiet && ev->detector != NULL && frames > 0)
+    printf ("detection and tracking %.1f fps (detector %.2f ms, tracker "
+        "%.2f ms a frame)\n", busy + detect > 0 ? frames / ((busy + detect)
+            / 1e9) : 0.0, detect / 1e6 / frames, busy / 1e6 / frames);
   if (frames == 0) {
     fprintf (stderr, "cornertrack-eval: no frame was tracked\n");
     return 1;
