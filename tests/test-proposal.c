@@ -339,6 +339,53 @@ START_TEST (test_lost_corner_moves_with_camera)
 }
 END_TEST
 
+START_TEST (test_occluders_reaching)
+{
+  /* The boxes a region's points can lie in come first, and a point of the
+   * region (its edges included) lies in some box exactly when it lies in
+   * one of those; the others are kept behind them. */
+  enum { N = 12, POINTS = 400 };
+  ct_rng r;
+  ct_rng_seed (&r, 9);
+  for (int trial = 0; trial < 200; trial++) {
+    ct_box all[N], boxes[N];
+    for (int i = 0; i < N; i++) {
+      ct_box b = { (float) (ct_rng_uniform (&r) * 300),
+        (float) (ct_rng_uniform (&r) * 300),
+        (float) (ct_rng_uniform (&r) * 60), (float) (ct_rng_uniform (&r) * 60)
+      };
+      all[i] = boxes[i] = b;
+    }
+    ct_pt pts[POINTS];
+    float cx = (float) (ct_rng_uniform (&r) * 300);
+    float cy = (float) (ct_rng_uniform (&r) * 300);
+    for (int k = 0; k < POINTS; k++) {
+      pts[k].x = cx + (float) (ct_rng_uniform (&r) * 40 - 20);
+      pts[k].y = cy + (float) (ct_rng_uniform (&r) * 40 - 20);
+    }
+    ct_step_ctx c = ctx;
+    c.occluders = boxes;
+    c.n_occluders = N;
+    ct_box region = ct_box_bounds (pts, POINTS, 0.0f);
+    int n = ct_occluders_reaching (&c, region);
+    ck_assert (n >= 0 && n <= N);
+    for (int k = 0; k < POINTS; k++)
+      ck_assert (ct_in_boxes (boxes, n, pts[k].x, pts[k].y)
+          == ct_in_boxes (all, N, pts[k].x, pts[k].y));
+    /* The region's own corners, on the edge of every box that stops there. */
+    ct_pt corner = { region.x + region.w, region.y + region.h };
+    ck_assert (ct_in_boxes (boxes, n, corner.x, corner.y)
+        == ct_in_boxes (all, N, corner.x, corner.y));
+    for (int i = 0; i < N; i++) {
+      bool found = false;
+      for (int j = 0; j < N; j++)
+        found |= memcmp (&boxes[j], &all[i], sizeof all[i]) == 0;
+      ck_assert (found);
+    }
+  }
+}
+END_TEST
+
 static Suite *
 proposal_suite (void)
 {
@@ -357,6 +404,7 @@ proposal_suite (void)
   tcase_add_test (tc, test_figure_over_ground);
   tcase_add_test (tc, test_camera_refine);
   tcase_add_test (tc, test_lost_corner_moves_with_camera);
+  tcase_add_test (tc, test_occluders_reaching);
   suite_add_tcase (s, tc);
   return s;
 }
