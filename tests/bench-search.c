@@ -3,8 +3,9 @@
  * ADL-Rundle-6's camera: one mean-shift step (the box's histogram, the
  * shift, the histogram where it ends) and one model update (the box and its
  * ring). And eq. 3's patch coefficient per patch radius (6 is the default),
- * which every particle's corner pays. The figures behind docs/evaluation.md's
- * "box search" and "eq. 3" sections.
+ * which every particle's corner pays, timed as the filter calls it: a
+ * corner's 144 half-pixel cells in one call. The figures behind
+ * docs/evaluation.md's "box search" and "eq. 3" sections.
  * Usage: bench-search [calls]   (default 4000 per size and round) */
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,22 +78,33 @@ main (int argc, char **argv)
         update);
   }
 
-  static ct_hist_scratch hs;
+  /* As the filter pays it: a corner's cells against one reference in one
+   * call (ct_particles_colour's), its support taken once, its patches read
+   * in threes. */
+  enum { CELLS = 144 };
+  static ct_hist_scratch hs[3];
+  static ct_pt centres[CELLS];
+  static double coef[CELLS];
+  for (int i = 0; i < CELLS; i++) {
+    centres[i].x = 600.0f + (float) (i % 12) * 0.5f;
+    centres[i].y = 200.0f + (float) (i / 12) * 0.5f;
+  }
   printf ("\n| patch radius | eq. 3 coefficient, us |\n|---|---|\n");
   const float radii[] = { 3, 6, 12, 24 };
   for (size_t k = 0; k < sizeof radii / sizeof radii[0]; k++) {
     ct_patch_histogram (&m, 600.3f, 200.7f, radii[k], model);
     ct_hist_sqrt (model);
     double best = 1e30;
+    int batches = 50 * calls / CELLS + 1;
     for (int r = 0; r < 3; r++) {
       double t0 = now_us ();
-      /* 50 calls a call of the box's: a patch is far smaller. */
-      for (int i = 0; i < 50 * calls; i++)
-        ct_patch_bhattacharyya (&m, 600.3f + (float) (i % 7) * 0.3f,
-            200.7f + (float) (i % 5) * 0.2f, radii[k], model, &hs);
+      /* 50 patches a call of the box's: a patch is far smaller. */
+      for (int i = 0; i < batches; i++)
+        ct_patch_coefficients (&m, centres, CELLS, radii[k], model, hs,
+            coef);
       double t1 = now_us ();
-      if ((t1 - t0) / (50.0 * calls) < best)
-        best = (t1 - t0) / (50.0 * calls);
+      if ((t1 - t0) / ((double) batches * CELLS) < best)
+        best = (t1 - t0) / ((double) batches * CELLS);
     }
     printf ("| %g | %.3f |\n", radii[k], best);
   }
