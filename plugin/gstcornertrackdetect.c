@@ -198,16 +198,13 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
   GQuark type = self->roi_type;
   gboolean post = self->post_messages;
   guint interval = self->interval;
+  self->frames++;
   GST_OBJECT_UNLOCK (self);
 
   /* A buffer it skips carries no meta at all, which cornertrack tracks by
    * its corners alone. */
-  if (self->n_buffers++ % interval != 0) {
-    GST_OBJECT_LOCK (self);
-    self->frames++;
-    GST_OBJECT_UNLOCK (self);
+  if (self->n_buffers++ % interval != 0)
     return GST_FLOW_OK;
-  }
 
   gint64 t0 = g_get_monotonic_time ();
   ct_error err;
@@ -230,7 +227,6 @@ gst_corner_track_detect_transform_frame_ip (GstVideoFilter * filter,
   gst_corner_track_add_detector_meta (vf->buffer, type, (guint) n);
   GST_LOG_OBJECT (self, "%d objects", n);
   GST_OBJECT_LOCK (self);
-  self->frames++;
   self->detected++;
   self->busy_ns += (guint64) (g_get_monotonic_time () - t0) * 1000;
   GST_OBJECT_UNLOCK (self);
