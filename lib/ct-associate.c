@@ -174,6 +174,15 @@ moves_like (const ct_klt_feature *f, const motion *m)
   return ex * ex + ey * ey <= m->tol2;
 }
 
+/* Whether the target moves, relative to the camera, no faster than the
+ * figure/ground test's still motion. */
+static bool
+still (const motion *m, const ct_observation *obs, const ct_params *p)
+{
+  double ex = m->vx - obs->camera.x, ey = m->vy - obs->camera.y;
+  return ex * ex + ey * ey <= p->reassoc_motion * p->reassoc_motion;
+}
+
 /* Re-association (eq. 5, third branch): a tracked feature near where the
  * corner should be and moving like the target. */
 static const ct_klt_feature *
@@ -212,8 +221,13 @@ find_in_box (const ct_target *tg, int n, int self, const ct_observation *obs,
     if (!ct_feature_live (f) || !ct_box_contains (&tg->box, f->x, f->y))
       continue;
     /* A tracked feature that moves unlike the target belongs to something
-     * else in the box; a new one has no motion yet and may serve. */
-    if (f->status == CT_FEATURE_TRACKED && !moves_like (f, m))
+     * else in the box. A new one has no motion yet, so it can serve only a
+     * target that is still: in a moving target's box, new features are
+     * mostly the background it uncovers, and a box whose corners all take
+     * them stops on that background (a walker leaving the view). */
+    bool alike = f->status == CT_FEATURE_TRACKED ? moves_like (f, m)
+        : still (m, obs, ctx->p);
+    if (!alike)
       continue;
     if (ct_in_occlusion (ctx, f->x, f->y)
         || ct_feature_taken (tg, n, ctx, f->id))

@@ -34,6 +34,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # agreed (0.033); over eight the deer's spread is 0.077, so a mean of three
 # moves by 0.044 with the seeds alone, and 0.475 is the build before's
 # 0.564 less twice that.
+# ADL-Rundle-6's MOTA was raised on 2026-12-24 (fifth stop), when a new
+# feature came to serve only a still target's lost corner (MOTA -0.209,
+# -0.236, -0.196; over 24 seeds -0.177 against -0.251, every seed better).
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
     "otb_deer": 0.475, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
@@ -42,7 +45,7 @@ MIN_SUCCESS_AUC = {
 }
 MIN_MOT = {
     "pets09_s2l1": {"mota": 0.146, "idf1": 0.441},
-    "mot15_adl_rundle6_part": {"mota": -0.340, "idf1": 0.301},
+    "mot15_adl_rundle6_part": {"mota": -0.314, "idf1": 0.301},
 }
 # The protocol "no initial boxes", cornertrackdetect starting the tracks
 # (cornertrack-eval --detect), set the same way on 2026-12-15 with the split
