@@ -184,11 +184,15 @@ START_TEST (test_no_reassociation_in_occlusion)
 }
 END_TEST
 
-/* Corner 0 lost for 2 Tra frames, with no similar feature near it; the
- * other three followed, moving dx a frame. */
+/* Corner 0 lost for 2 Tra frames, with no similar feature near it, and the
+ * other three followed, moving dx a frame; the features of extra also in
+ * view, and the camera moving camera_x. Checks the branch corner 0 takes
+ * and the feature it then holds. */
 static void
-lose_corner_long (float dx, ct_klt_feature *f)
+check_long_loss (float dx, float camera_x, const ct_klt_feature *extra,
+    int n_extra, ct_corner_mode mode, uint32_t feature)
 {
+  ct_klt_feature f[8];
   tg.assoc[0].feature = 0;
   tg.assoc[0].lost_frames = 2 * params.tra - 1;
   for (int i = 1; i < 4; i++) {
@@ -196,20 +200,23 @@ lose_corner_long (float dx, ct_klt_feature *f)
     f[i - 1] = feat (10 + i, tg.est[i].x + dx, tg.est[i].y, dx, 0,
         CT_FEATURE_TRACKED);
   }
+  memcpy (f + 3, extra, (size_t) n_extra * sizeof *f);
+  ct_observation obs = observe (f, 3 + n_extra);
+  obs.camera.x = camera_x;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.proposal[0].mode, mode);
+  ck_assert_uint_eq (tg.assoc[0].feature, feature);
 }
 
 START_TEST (test_feature_in_box_after_long_loss)
 {
   /* A still target: a Gaussian on a live feature in the box, new ones
    * included, the one farthest from the other corners. */
-  ct_klt_feature f[5];
-  lose_corner_long (0.0f, f);
-  f[3] = feat (30, 118, 102, 0, 0, CT_FEATURE_NEW);   /* next to corner 1 */
-  f[4] = feat (31, 95, 95, 0, 0, CT_FEATURE_NEW);     /* far from all */
-  ct_observation obs = observe (f, 5);
-  ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_REASSOCIATED);
-  ck_assert_uint_eq (tg.assoc[0].feature, 31);
+  const ct_klt_feature extra[] = {
+    feat (30, 118, 102, 0, 0, CT_FEATURE_NEW),   /* next to corner 1 */
+    feat (31, 95, 95, 0, 0, CT_FEATURE_NEW),     /* far from all */
+  };
+  check_long_loss (0.0f, 0.0f, extra, 2, CT_MODE_REASSOCIATED, 31);
   ck_assert_float_eq (tg.proposal[0].mx, 95.0f);
 }
 END_TEST
@@ -217,39 +224,19 @@ END_TEST
 START_TEST (test_new_feature_serves_still_target_only)
 {
   /* The target moves 2 px a frame, over reassoc_motion (1.5): a new
-   * feature in its box, with no motion yet, is not taken... */
-  ct_klt_feature f[5];
-  lose_corner_long (2.0f, f);
-  f[3] = feat (31, 95, 95, 0, 0, CT_FEATURE_NEW);
-  ct_observation obs = observe (f, 4);
-  ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
-  ck_assert_uint_eq (tg.assoc[0].feature, 0);
-
-  /* ...a tracked one that moves with the target is, and a still one is
-   * not... */
-  ct_klt_feature g[6];
-  lose_corner_long (2.0f, g);
-  g[3] = feat (31, 95, 95, 0, 0, CT_FEATURE_NEW);
-  g[4] = feat (32, 96, 128, 2, 0, CT_FEATURE_TRACKED);
-  g[5] = feat (33, 128, 92, 0, 0, CT_FEATURE_TRACKED);
-  obs = observe (g, 6);
-  tg.assoc[0].lost_frames = 2 * params.tra - 1;
-  ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_REASSOCIATED);
-  ck_assert_uint_eq (tg.assoc[0].feature, 32);
-
-  /* ...and with the camera moving as the target does, the target is still
+   * feature in its box, with no motion yet, is not taken; a tracked one
+   * that moves with the target is, and a still one is not. */
+  const ct_klt_feature extra[] = {
+    feat (31, 95, 95, 0, 0, CT_FEATURE_NEW),
+    feat (32, 96, 128, 2, 0, CT_FEATURE_TRACKED),
+    feat (33, 128, 92, 0, 0, CT_FEATURE_TRACKED),
+  };
+  check_long_loss (2.0f, 0.0f, extra, 1, CT_MODE_AR2, 0);
+  check_long_loss (2.0f, 0.0f, extra, 3, CT_MODE_REASSOCIATED, 32);
+  /* With the camera moving as the target does, the target is still
    * against it, and the new feature serves again. */
-  ct_klt_feature h[4];
-  lose_corner_long (2.0f, h);
-  h[3] = feat (31, 95, 95, 2, 0, CT_FEATURE_NEW);
-  obs = observe (h, 4);
-  obs.camera.x = 2.0f;
-  tg.assoc[0].lost_frames = 2 * params.tra - 1;
-  ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_REASSOCIATED);
-  ck_assert_uint_eq (tg.assoc[0].feature, 31);
+  const ct_klt_feature moved[] = { feat (31, 95, 95, 2, 0, CT_FEATURE_NEW) };
+  check_long_loss (2.0f, 2.0f, moved, 1, CT_MODE_REASSOCIATED, 31);
 }
 END_TEST
 
