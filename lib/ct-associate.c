@@ -216,17 +216,18 @@ find_in_box (const ct_target *tg, int n, int self, const ct_observation *obs,
 {
   double best = -1.0;
   const ct_klt_feature *pick = NULL;
+  /* A tracked feature that moves unlike the target belongs to something
+   * else in the box. A new one has no motion yet, so it can serve only a
+   * target that is still: in a moving target's box, new features are
+   * mostly the background it uncovers, and a box whose corners all take
+   * them stops on that background (a walker leaving the view). */
+  bool new_ones = still (m, obs, ctx->p);
   for (int j = 0; j < obs->n_feats; j++) {
     const ct_klt_feature *f = &obs->feats[j];
     if (!ct_feature_live (f) || !ct_box_contains (&tg->box, f->x, f->y))
       continue;
-    /* A tracked feature that moves unlike the target belongs to something
-     * else in the box. A new one has no motion yet, so it can serve only a
-     * target that is still: in a moving target's box, new features are
-     * mostly the background it uncovers, and a box whose corners all take
-     * them stops on that background (a walker leaving the view). */
     bool alike = f->status == CT_FEATURE_TRACKED ? moves_like (f, m)
-        : still (m, obs, ctx->p);
+        : new_ones;
     if (!alike)
       continue;
     if (ct_in_occlusion (ctx, f->x, f->y)
