@@ -1105,11 +1105,11 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    *
    * Not in the paper: a lost target is sought by the ORB keypoints of its
    * first box, matched and voted for as CMT does, in a window that widens by
-   * its larger side per frame lost around where it was last tracked (one
-   * lost target a frame, in turn); found, and matching its colour model by
-   * colour-hold, its box moves there and its corners are placed again. A
-   * track that the detections (#GstCornerTrack:detections) miss is left to
-   * them.
+   * its own width and height per frame lost around where it was last
+   * tracked (one lost target a frame, in turn). Found, and matching its
+   * colour model by colour-hold, its box moves there and its corners are
+   * placed again. A track that the detections (#GstCornerTrack:detections)
+   * miss is left to them.
    */
   g_object_class_install_property (gobject_class, PROP_KEYPOINT_RECOVERY,
       g_param_spec_boolean ("keypoint-recovery", "Keypoint recovery",

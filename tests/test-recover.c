@@ -150,13 +150,13 @@ blocks (float u, float v)
 }
 
 static void
-render (float ox, float oy)
+render (float ox, float oy, bool shown, bool flat)
 {
   for (int y = 0; y < H; y++)
     for (int x = 0; x < W; x++) {
-      bool in = x >= ox && x < ox + OW && y >= oy && y < oy + OH;
+      bool in = shown && x >= ox && x < ox + OW && y >= oy && y < oy + OH;
       float u = in ? x - ox : x, v = in ? y - oy : y;
-      float n = in ? blocks (u, v) : scene_noise (12u, u, v, 3.0f);
+      float n = in ? blocks (u, v) : flat ? 0.5f : scene_noise (12u, u, v, 3.0f);
       uint8_t *p = &rgb[3 * (y * W + x)];
       p[0] = (uint8_t) (in ? 40 + 200 * n : 90 + 60 * n);
       p[1] = (uint8_t) (in ? 220 - 180 * n : 90 + 60 * n);
@@ -167,9 +167,15 @@ render (float ox, float oy)
 
 /* The box of the one track after 12 frames before the jump and `after'
  * frames after it, with or without recovery; with `detector', a detector
- * that sees the object before the jump and nothing after it. */
+ * that sees the object before the jump and nothing after it. The object is
+ * hidden for the first `hidden' frames after the jump, over a flat
+ * background then: one with texture gives the lost corners features to
+ * settle on, and the target would be tracking again, on the background,
+ * before the object is back. states, unless NULL, takes the track's state
+ * in each frame from the jump's. */
 static ct_box
-run_jump (int recovery, bool detector, int after, ct_track_state *state)
+run_jump (int recovery, bool detector, int hidden, int after,
+    ct_track_state *state, ct_track_state *states)
 {
   ct_params p;
   ct_params_init (&p);
@@ -185,10 +191,15 @@ run_jump (int recovery, bool detector, int after, ct_track_state *state)
   ct_gray_view g = { gray, W, H, W };
   for (int f = 0; f < 12 + after; f++) {
     ct_box seen = { f < 12 ? 40.0f + f : 190.0f + f, 60.0f + f, OW, OH };
-    render (seen.x, seen.y);
+    render (seen.x, seen.y, f < 12 || f >= 12 + hidden, hidden > 0);
     int n_seen = !detector ? -1 : f < 12 ? 1 : 0;
     ck_assert_int_eq (ct_tracker_process_detections (t, &fr, &g, &seen,
             n_seen, NULL), CT_OK);
+    int n;
+    const ct_track *tr = ct_tracker_get_tracks (t, &n);
+    ck_assert_int_eq (n, 1);
+    if (states != NULL && f >= 12)
+      states[f - 12] = tr[0].state;
   }
   int n;
   const ct_track *tr = ct_tracker_get_tracks (t, &n);
@@ -205,11 +216,38 @@ START_TEST (test_lost_target_found_again)
   float x = 190.0f + 11 + after, y = 60.0f + 11 + after;
   ct_box truth = { x, y, OW, OH };
   ct_track_state state;
-  ct_box off = run_jump (0, false, after, &state);
+  ct_box off = run_jump (0, false, 0, after, &state, NULL);
   ck_assert_float_lt (ct_box_iou (off, truth), 0.1f);
-  ct_box on = run_jump (1, false, after, &state);
+  ct_box on = run_jump (1, false, 0, after, &state, NULL);
   ck_assert_float_gt (ct_box_iou (on, truth), 0.7f);
   ck_assert_int_eq (state, CT_TRACK_TRACKING);
+}
+END_TEST
+
+/* The frame after the jump in which the track is first tracking again. */
+static int
+found_after (int hidden)
+{
+  enum { AFTER = 24 };
+  ct_track_state states[AFTER], state;
+  run_jump (1, false, hidden, AFTER, &state, states);
+  for (int f = 0; f < AFTER; f++)
+    if (states[f] == CT_TRACK_TRACKING)
+      return f;
+  return AFTER;
+}
+
+/* A lost target is sought in every frame: an object back after any time
+ * hidden is found in the frame it is back. A search that skipped frames
+ * once the target had been lost for long would be cheaper, but deer's
+ * recoveries each had one frame to be found in (docs/parameters.md, "A
+ * sparser search of a long-lost target"). */
+START_TEST (test_lost_target_sought_every_frame)
+{
+  ck_assert_int_eq (found_after (4), 4);
+  ck_assert_int_eq (found_after (7), 7);
+  ck_assert_int_eq (found_after (12), 12);
+  ck_assert_int_eq (found_after (19), 19);
 }
 END_TEST
 
@@ -220,7 +258,7 @@ START_TEST (test_missed_track_left_to_the_detector)
   int after = 8;
   ct_box truth = { 190.0f + 11 + after, 60.0f + 11 + after, OW, OH };
   ct_track_state state;
-  ct_box b = run_jump (1, true, after, &state);
+  ct_box b = run_jump (1, true, 0, after, &state, NULL);
   ck_assert_float_lt (ct_box_iou (b, truth), 0.1f);
   ck_assert_int_eq (state, CT_TRACK_LOST);
 }
@@ -233,7 +271,7 @@ START_TEST (test_orb_window_and_arguments)
   ck_assert_int_eq (ct_orb_new (0, &orb, &err), CT_ERR_INVALID);
   ck_assert_int_eq (ct_orb_new (500, NULL, &err), CT_ERR_INVALID);
   ck_assert_int_eq (ct_orb_new (500, &orb, &err), CT_OK);
-  render (100.0f, 100.0f);
+  render (100.0f, 100.0f, true, false);
   ct_gray_view g = { gray, W, H, W };
   const ct_keypoint *kps;
   int n;
@@ -330,6 +368,7 @@ recover_suite (void)
   TCase *tracker = tcase_create ("tracker");
   tcase_set_timeout (tracker, 60);
   tcase_add_test (tracker, test_lost_target_found_again);
+  tcase_add_test (tracker, test_lost_target_sought_every_frame);
   tcase_add_test (tracker, test_missed_track_left_to_the_detector);
   tcase_add_test (tracker, test_orb_window_and_arguments);
   tcase_add_test (tracker, test_orb_wide_frame);
