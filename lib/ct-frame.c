@@ -85,10 +85,20 @@ chroma_at (const yuv_row *r, int x)
   return chroma_of (r->u[(x / 2) * r->step], r->v[(x / 2) * r->step]);
 }
 
+/* Inline for ct_frame_to_gray's loop: a call per pixel to the exported
+ * ct_rgb_to_yuv, through the PLT and with chroma it drops, cost 2.3 ms a
+ * 768x576 frame (tests/bench-frame.cpp). Channels of 0..255 keep the sum
+ * non-negative, so the shift is the division by 256. */
+static inline uint8_t
+luma_of (unsigned r, unsigned g, unsigned b)
+{
+  return (uint8_t) (((66u * r + 129u * g + 25u * b + 128u) >> 8) + 16u);
+}
+
 void
 ct_rgb_to_yuv (int r, int g, int b, uint8_t yuv[3])
 {
-  yuv[0] = (uint8_t) ((66 * r + 129 * g + 25 * b + 128) / 256 + 16);
+  yuv[0] = luma_of (r, g, b);
   yuv[1] = (uint8_t) ((-38 * r - 74 * g + 112 * b + 128) / 256 + 128);
   yuv[2] = (uint8_t) ((112 * r - 94 * g - 18 * b + 128) / 256 + 128);
 }
@@ -440,6 +450,29 @@ ct_frame_gray_view (const ct_frame *f, ct_gray_view *out)
   return true;
 }
 
+/* Called with constants: a loop of its own for each layout, with fixed
+ * offsets and step (0.45 ms a 768x576 RGB frame against 0.62 with them
+ * read from variables). */
+static inline __attribute__ ((always_inline)) void
+gray_pixels (const uint8_t *in, uint8_t *out, int width, int r, int g,
+    int b, int bpp)
+{
+  for (int x = 0; x < width; x++, in += bpp)
+    out[x] = luma_of (in[r], in[g], in[b]);
+}
+
+static void
+gray_row (const uint8_t *in, uint8_t *out, int width, int r, int g, int b,
+    int bpp)
+{
+  if (bpp == 3 && r == 0)
+    gray_pixels (in, out, width, 0, 1, 2, 3);
+  else if (bpp == 3)
+    gray_pixels (in, out, width, 2, 1, 0, 3);
+  else
+    gray_pixels (in, out, width, r, g, b, 4);
+}
+
 ct_status
 ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
     ct_error *err)
@@ -460,11 +493,7 @@ ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
         out[x] = in[x];
       continue;
     }
-    for (int x = 0; x < f->width; x++, in += bpp) {
-      uint8_t yuv[3];
-      ct_rgb_to_yuv (in[r], in[g], in[b], yuv);
-      out[x] = yuv[0];
-    }
+    gray_row (in, out, f->width, r, g, b, bpp);
   }
   return CT_OK;
 }

@@ -50,6 +50,10 @@ bench_klt = executable('bench-klt', 'bench-klt.cpp',
   dependencies : [scene_dep, opencv_dep])
 benchmark('klt', bench_klt, timeout : 1800)
 
+bench_frame = executable('bench-frame', 'bench-frame.cpp',
+  dependencies : [scene_dep, opencv_dep])
+benchmark('frame', bench_frame, timeout : 600)
+
 gstcheck_dep = dependency('gstreamer-check-1.0', version : gst_req,
   required : false)
 if build_plugin and gstcheck_dep.found()

@@ -900,6 +900,41 @@ START_TEST (test_yuv_and_luma)
 }
 END_TEST
 
+/* ct_frame_to_gray takes each packed layout's own bytes (a loop per layout
+ * in ct-frame.c): every format, bytes drawn at random, rows padded, against
+ * BT.601's limited-range luma written out here. */
+START_TEST (test_gray_every_packed_layout)
+{
+  const struct {
+    ct_format format;
+    int r, g, b, bpp;
+  } layouts[] = {
+    { CT_FORMAT_RGB, 0, 1, 2, 3 }, { CT_FORMAT_BGR, 2, 1, 0, 3 },
+    { CT_FORMAT_RGBX, 0, 1, 2, 4 }, { CT_FORMAT_BGRX, 2, 1, 0, 4 },
+    { CT_FORMAT_XRGB, 1, 2, 3, 4 }, { CT_FORMAT_XBGR, 3, 2, 1, 4 },
+    { CT_FORMAT_RGBA, 0, 1, 2, 4 }, { CT_FORMAT_BGRA, 2, 1, 0, 4 },
+    { CT_FORMAT_ARGB, 1, 2, 3, 4 }, { CT_FORMAT_ABGR, 3, 2, 1, 4 },
+  };
+  enum { W = 13, H = 9, STRIDE = 4 * W + 5 };
+  uint8_t px[H * STRIDE], gray[H * W];
+  unsigned state = 7;
+  for (int i = 0; i < H * STRIDE; i++)
+    px[i] = (uint8_t) (rand_r (&state) >> 5);
+  for (size_t k = 0; k < sizeof layouts / sizeof layouts[0]; k++) {
+    ct_frame f = { layouts[k].format, W, H, { px, NULL, NULL },
+      { STRIDE, 0, 0 } };
+    ck_assert_int_eq (ct_frame_to_gray (&f, gray, W, NULL), CT_OK);
+    for (int y = 0; y < H; y++)
+      for (int x = 0; x < W; x++) {
+        const uint8_t *p = px + y * STRIDE + x * layouts[k].bpp;
+        int want = (66 * p[layouts[k].r] + 129 * p[layouts[k].g]
+            + 25 * p[layouts[k].b] + 128) / 256 + 16;
+        ck_assert_int_eq (gray[y * W + x], want);
+      }
+  }
+}
+END_TEST
+
 /* The bin map's YUV rows skip the RGB row, and the RGB rows share each
  * chroma sample's terms between two pixels; both must give exactly what
  * ct_yuv_to_rgb gives, over the whole range of Y, U and V, and for an odd
@@ -1013,6 +1048,7 @@ math_suite (void)
   suite_add_tcase (s, prop);
   TCase *frame = tcase_create ("frame");
   tcase_add_test (frame, test_yuv_and_luma);
+  tcase_add_test (frame, test_gray_every_packed_layout);
   tcase_add_test (frame, test_yuv_rows_match_conversion);
   tcase_add_test (frame, test_frame_validate);
   suite_add_tcase (s, frame);
