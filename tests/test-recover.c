@@ -1,6 +1,6 @@
 /* keypoint_recovery: the keypoint model's votes (ct-recover.c), the window
  * a lost target is sought in, and a lost target found again by the tracker
- * after it jumped out of reach. */
+ * after it jumped out of reach, in the frame it is back. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -156,7 +156,8 @@ render (float ox, float oy, bool shown, bool flat)
     for (int x = 0; x < W; x++) {
       bool in = shown && x >= ox && x < ox + OW && y >= oy && y < oy + OH;
       float u = in ? x - ox : x, v = in ? y - oy : y;
-      float n = in ? blocks (u, v) : flat ? 0.5f : scene_noise (12u, u, v, 3.0f);
+      float n = in ? blocks (u, v)
+          : flat ? 0.5f : scene_noise (12u, u, v, 3.0f);
       uint8_t *p = &rgb[3 * (y * W + x)];
       p[0] = (uint8_t) (in ? 40 + 200 * n : 90 + 60 * n);
       p[1] = (uint8_t) (in ? 220 - 180 * n : 90 + 60 * n);
