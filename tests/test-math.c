@@ -901,8 +901,9 @@ START_TEST (test_yuv_and_luma)
 END_TEST
 
 /* ct_frame_to_gray takes each packed layout's own bytes (a loop per layout
- * in ct-frame.c): every format, bytes drawn at random, rows padded, against
- * BT.601's limited-range luma written out here. */
+ * in ct-frame.c, 16 pixels a step for the 4-byte ones where SSE2 is): every
+ * format, bytes drawn at random, rows of 37 pixels (two steps and a tail)
+ * padded, against BT.601's limited-range luma written out here. */
 START_TEST (test_gray_every_packed_layout)
 {
   const struct {
@@ -915,7 +916,7 @@ START_TEST (test_gray_every_packed_layout)
     { CT_FORMAT_RGBA, 0, 1, 2, 4 }, { CT_FORMAT_BGRA, 2, 1, 0, 4 },
     { CT_FORMAT_ARGB, 1, 2, 3, 4 }, { CT_FORMAT_ABGR, 3, 2, 1, 4 },
   };
-  enum { W = 13, H = 9, STRIDE = 4 * W + 5 };
+  enum { W = 37, H = 9, STRIDE = 4 * W + 5 };
   uint8_t px[H * STRIDE], gray[H * W];
   unsigned state = 7;
   for (int i = 0; i < H * STRIDE; i++)
