@@ -86,7 +86,7 @@ chroma_at (const yuv_row *r, int x)
 }
 
 /* Inline for ct_frame_to_gray's loop: a call per pixel to the exported
- * ct_rgb_to_yuv, through the PLT and with chroma it drops, cost 2.3 ms a
+ * ct_rgb_to_yuv, through the PLT and with chroma it drops, cost 1.7 ms a
  * 768x576 frame (tests/bench-frame.cpp). Channels of 0..255 keep the sum
  * non-negative, so the shift is the division by 256. */
 static inline uint8_t
