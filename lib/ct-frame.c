@@ -85,6 +85,19 @@ chroma_at (const yuv_row *r, int x)
   return chroma_of (r->u[(x / 2) * r->step], r->v[(x / 2) * r->step]);
 }
 
+/* Pixel x of a YUY2 row: its luma, and its pair's chroma terms. */
+static inline int
+yuy2_luma (const uint8_t *row, int x)
+{
+  return row[2 * x];
+}
+
+static inline chroma_terms
+yuy2_chroma (const uint8_t *row, int x)
+{
+  return chroma_of (row[4 * (x / 2) + 1], row[4 * (x / 2) + 3]);
+}
+
 /* Inline for ct_frame_to_gray's loop: a call per pixel to the exported
  * ct_rgb_to_yuv, through the PLT and with chroma it drops, cost 1.7 ms a
  * 768x576 frame (tests/bench-frame.cpp). Channels of 0..255 keep the sum
@@ -120,7 +133,8 @@ packed_layout (ct_format f, int *r, int *g, int *b, int *bpp)
     case CT_FORMAT_ABGR: *r = 3; *g = 2; *b = 1; *bpp = 4; return true;
     case CT_FORMAT_I420:
     case CT_FORMAT_NV12:
-    case CT_FORMAT_GRAY8: break;
+    case CT_FORMAT_GRAY8:
+    case CT_FORMAT_YUY2: break;
   }
   return false;
 }
@@ -162,6 +176,14 @@ ct_frame_validate (const ct_frame *f, ct_error *err)
         || f->strides[1] < 2 * cw)
       return ct_error_set (err, CT_ERR_INVALID,
           "frame: NV12 plane missing or stride too small");
+    return CT_OK;
+  }
+  if (f->format == CT_FORMAT_YUY2) {
+    /* An odd width's last pixel still has its pair's chroma. */
+    if (!f->planes[0] || f->strides[0] < 4 * cw)
+      return ct_error_set (err, CT_ERR_INVALID,
+          "frame: YUY2 plane missing or stride %d < %d", f->strides[0],
+          4 * cw);
     return CT_OK;
   }
   return ct_error_set (err, CT_ERR_INVALID, "frame: unknown format %d",
@@ -238,6 +260,11 @@ row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
       out[0] = out[1] = out[2] = row[x];
     return;
   }
+  if (f->format == CT_FORMAT_YUY2) {
+    for (int x = x0; x < x1; x++, out += 3)
+      put_rgb (out, yuy2_luma (row, x), yuy2_chroma (row, x));
+    return;
+  }
   /* The detector converts whole frames, two pixels to a chroma sample:
    * blocks, then a loop over the pairs left, with no test in it. */
   yuv_row yr = yuv_row_at (f, y);
@@ -269,6 +296,14 @@ level3 (int fixed)
   return v < 0 ? 0 : v > 255 ? 7 : v >> 5;
 }
 
+/* The bin of a pixel of luma term c and chroma terms t. */
+static inline uint16_t
+yuv_bin (int c, chroma_terms t)
+{
+  return (uint16_t) ((level3 (c + t.r) << 6) | (level3 (c + t.g) << 3)
+      | level3 (c + t.b));
+}
+
 /* fill_row for I420 and NV12: ct_yuv_to_rgb's arithmetic straight into
  * bins, with no packed RGB row between, since on 1080p video the
  * conversion was a fifth of the frame's time; a whole block of the map
@@ -291,9 +326,7 @@ fill_row_yuv (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
   for (int x = x0; x < x1; x++) {
     if (x == x0 || (x & 1) == 0)
       t = chroma_at (&yr, x);
-    int c = luma_term (yr.y[x]);
-    out[x] = (uint16_t) ((level3 (c + t.r) << 6) | (level3 (c + t.g) << 3)
-        | level3 (c + t.b));
+    out[x] = yuv_bin (luma_term (yr.y[x]), t);
   }
 }
 
@@ -303,6 +336,13 @@ fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 {
   if (f->format == CT_FORMAT_I420 || f->format == CT_FORMAT_NV12) {
     fill_row_yuv (f, y, x0, x1, out);
+    return;
+  }
+  if (f->format == CT_FORMAT_YUY2) {
+    const uint8_t *row = f->planes[0] + (size_t) y * f->strides[0];
+    for (int x = x0; x < x1; x++)
+      out[x] = yuv_bin (luma_term (yuy2_luma (row, x)),
+          yuy2_chroma (row, x));
     return;
   }
   int r, g, b, bpp;
@@ -538,6 +578,11 @@ ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
   for (int y = 0; y < f->height; y++) {
     uint8_t *out = dst + (size_t) y * dst_stride;
     const uint8_t *in = f->planes[0] + (size_t) y * f->strides[0];
+    if (f->format == CT_FORMAT_YUY2) {
+      for (int x = 0; x < f->width; x++)
+        out[x] = (uint8_t) yuy2_luma (in, x);
+      continue;
+    }
     if (!packed) {
       for (int x = 0; x < f->width; x++)
         out[x] = in[x];

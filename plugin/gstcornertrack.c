@@ -40,8 +40,9 @@
  * Properties marked "applies at start" are refused, with a warning, once
  * the element has left READY.
  *
- * Frames are RGB-family, I420, NV12 or GRAY8 (grayscale and infrared
- * cameras: the colour cue then sees grey), 8 to 32768 px a side.
+ * Frames are RGB-family, I420, NV12, YUY2 (a webcam's, read as it comes)
+ * or GRAY8 (grayscale and infrared cameras: the colour cue then sees grey),
+ * 8 to 32768 px a side.
  *
  * ## The meta
  * Each #GstVideoRegionOfInterestMeta has `roi_type` from

@@ -20,6 +20,7 @@ gst_corner_track_format (GstVideoFormat f, ct_format * out)
     case GST_VIDEO_FORMAT_I420: *out = CT_FORMAT_I420; return TRUE;
     case GST_VIDEO_FORMAT_NV12: *out = CT_FORMAT_NV12; return TRUE;
     case GST_VIDEO_FORMAT_GRAY8: *out = CT_FORMAT_GRAY8; return TRUE;
+    case GST_VIDEO_FORMAT_YUY2: *out = CT_FORMAT_YUY2; return TRUE;
     default: return FALSE;
   }
 }

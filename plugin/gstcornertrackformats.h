@@ -11,11 +11,23 @@ G_BEGIN_DECLS
 
 /* Sizes within the library's limits (ct_frame_validate), so that caps the
  * tracker cannot take are refused at negotiation. */
-#define GST_CORNER_TRACK_CAPS \
-    "video/x-raw, format = (string) { RGB, BGR, RGBx, BGRx, xRGB, xBGR, " \
-    "RGBA, BGRA, ARGB, ABGR, I420, NV12, GRAY8 }, " \
+#define GST_CORNER_TRACK_CAPS_OF(formats) \
+    "video/x-raw, format = (string) { " formats " }, " \
     "width = (int) [ 8, 32768 ], height = (int) [ 8, 32768 ], " \
     "framerate = (fraction) [ 0, MAX ]"
+
+/* What cornertrackoverlay draws on. */
+#define GST_CORNER_TRACK_DRAWN_FORMATS \
+    "RGB, BGR, RGBx, BGRx, xRGB, xBGR, RGBA, BGRA, ARGB, ABGR, I420, NV12, " \
+    "GRAY8"
+#define GST_CORNER_TRACK_OVERLAY_CAPS \
+    GST_CORNER_TRACK_CAPS_OF (GST_CORNER_TRACK_DRAWN_FORMATS)
+
+/* What cornertrack and cornertrackdetect read: YUY2 too, last, so that a
+ * source with a choice keeps the order above. A webcam's YUY2 read as it
+ * comes saves videoconvert's conversion to xBGR. */
+#define GST_CORNER_TRACK_CAPS \
+    GST_CORNER_TRACK_CAPS_OF (GST_CORNER_TRACK_DRAWN_FORMATS ", YUY2")
 
 /* The library's format for a GStreamer one; FALSE for one it lacks. */
 gboolean gst_corner_track_format (GstVideoFormat format, ct_format * out);

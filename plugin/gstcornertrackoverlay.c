@@ -80,9 +80,11 @@ struct _GstCornerTrackOverlay
 };
 
 static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
-    GST_PAD_SINK, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
+    GST_PAD_SINK, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS (GST_CORNER_TRACK_OVERLAY_CAPS));
 static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
-    GST_PAD_SRC, GST_PAD_ALWAYS, GST_STATIC_CAPS (GST_CORNER_TRACK_CAPS));
+    GST_PAD_SRC, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS (GST_CORNER_TRACK_OVERLAY_CAPS));
 
 #define gst_corner_track_overlay_parent_class parent_class
 G_DEFINE_TYPE (GstCornerTrackOverlay, gst_corner_track_overlay,

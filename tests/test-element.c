@@ -316,7 +316,7 @@ GST_START_TEST (test_formats_agree)
     GST_VIDEO_FORMAT_BGR, GST_VIDEO_FORMAT_RGBx, GST_VIDEO_FORMAT_BGRx,
     GST_VIDEO_FORMAT_xRGB, GST_VIDEO_FORMAT_xBGR, GST_VIDEO_FORMAT_RGBA,
     GST_VIDEO_FORMAT_BGRA, GST_VIDEO_FORMAT_ARGB, GST_VIDEO_FORMAT_ABGR,
-    GST_VIDEO_FORMAT_I420, GST_VIDEO_FORMAT_NV12,
+    GST_VIDEO_FORMAT_I420, GST_VIDEO_FORMAT_NV12, GST_VIDEO_FORMAT_YUY2,
   };
   enum { N = 30 };
   ct_box ref[N], got[N];
@@ -327,10 +327,12 @@ GST_START_TEST (test_formats_agree)
     for (int f = 0; f < N; f++)
       worst = fmaxf (worst, box_centre_error (ref[f], got[f]));
     /* Packed formats carry the same pixels and must give the same tracks;
-     * 4:2:0 formats carry chroma at half resolution, so the colours at the
-     * object's rim differ, and the colour search follows the colours. */
+     * 4:2:0 and 4:2:2 formats carry chroma at half resolution, so the
+     * colours at the object's rim differ, and the colour search follows the
+     * colours. */
     gboolean subsampled = formats[k] == GST_VIDEO_FORMAT_I420
-        || formats[k] == GST_VIDEO_FORMAT_NV12;
+        || formats[k] == GST_VIDEO_FORMAT_NV12
+        || formats[k] == GST_VIDEO_FORMAT_YUY2;
     float tolerance = subsampled ? 3.0f : 0.01f;
     GST_INFO ("%s: largest centre difference from RGB %.2f px",
         gst_video_format_to_string (formats[k]), worst);
@@ -639,7 +641,7 @@ GST_START_TEST (test_unsupported_format)
 {
   GstHarness *h = gst_harness_new ("cornertrack");
   gst_harness_set_src_caps_str (h,
-      "video/x-raw,format=YUY2,width=64,height=64,framerate=25/1");
+      "video/x-raw,format=UYVY,width=64,height=64,framerate=25/1");
   GstBuffer *buf = gst_buffer_new_allocate (NULL, 64 * 64, NULL);
   fail_unless_equals_int (gst_harness_push (h, buf), GST_FLOW_NOT_NEGOTIATED);
   gst_harness_teardown (h);

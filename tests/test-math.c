@@ -939,7 +939,9 @@ END_TEST
 /* The bin map's YUV rows skip the RGB row, and the RGB rows share each
  * chroma sample's terms between two pixels; both must give exactly what
  * ct_yuv_to_rgb gives, over the whole range of Y, U and V, and for an odd
- * width, whose last pixel has a chroma sample of its own. */
+ * width, whose last pixel has a chroma sample of its own. YUY2 carries the
+ * same samples, each chroma pair repeated on both rows it covers in I420,
+ * and its luma is the Y plane. */
 START_TEST (test_yuv_rows_match_conversion)
 {
   enum { W = 67, H = 64, CW = (W + 1) / 2, CH = H / 2 };
@@ -953,9 +955,22 @@ START_TEST (test_yuv_rows_match_conversion)
   }
   ct_frame i420 = { CT_FORMAT_I420, W, H, { y, u, v }, { W, CW, CW } };
   ct_frame nv12 = { CT_FORMAT_NV12, W, H, { y, uv, NULL }, { W, 2 * CW, 0 } };
-  const ct_frame *frames[] = { &i420, &nv12 };
+  static uint8_t yuy2[4 * CW * H], gray[W * H];
+  for (int r = 0; r < H; r++)
+    for (int j = 0; j < CW; j++) {
+      uint8_t *q = yuy2 + r * 4 * CW + 4 * j;
+      q[0] = y[r * W + 2 * j];
+      q[1] = u[(r / 2) * CW + j];
+      q[2] = 2 * j + 1 < W ? y[r * W + 2 * j + 1] : 0;
+      q[3] = v[(r / 2) * CW + j];
+    }
+  ct_frame yuyv = { CT_FORMAT_YUY2, W, H, { yuy2, NULL, NULL },
+    { 4 * CW, 0, 0 } };
+  ck_assert_int_eq (ct_frame_to_gray (&yuyv, gray, W, NULL), CT_OK);
+  ck_assert (memcmp (gray, y, sizeof gray) == 0);
+  const ct_frame *frames[] = { &i420, &nv12, &yuyv };
   static uint8_t packed[3 * W * H];
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < 3; k++) {
     ct_binmap map = { 0 };
     ck_assert (ct_binmap_resize (&map, W, H));
     ct_binmap_fill (&map, frames[k], 0, 0, W, H);
@@ -996,6 +1011,12 @@ START_TEST (test_frame_validate)
   ck_assert_int_eq (ct_frame_validate (&nv12, &err), CT_ERR_INVALID);
   nv12.strides[1] = 64;
   ck_assert_int_eq (ct_frame_validate (&nv12, &err), CT_OK);
+  /* An odd width's last pixel takes a whole pair's four bytes. */
+  ct_frame yuy2 = { CT_FORMAT_YUY2, 63, 64, { buf, NULL, NULL },
+    { 126, 0, 0 } };
+  ck_assert_int_eq (ct_frame_validate (&yuy2, &err), CT_ERR_INVALID);
+  yuy2.strides[0] = 128;
+  ck_assert_int_eq (ct_frame_validate (&yuy2, &err), CT_OK);
   ct_frame bad = f;
   bad.format = (ct_format) 99;
   ck_assert_int_eq (ct_frame_validate (&bad, &err), CT_ERR_INVALID);

@@ -46,10 +46,10 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
 {
   reader r = { data, size };
   static const ct_format formats[] = { CT_FORMAT_RGB, CT_FORMAT_BGRX,
-    CT_FORMAT_I420, CT_FORMAT_NV12, CT_FORMAT_GRAY8 };
+    CT_FORMAT_I420, CT_FORMAT_NV12, CT_FORMAT_GRAY8, CT_FORMAT_YUY2 };
   int width = 8 + (int) (take (&r, 1) % 120);
   int height = 8 + (int) (take (&r, 1) % 90);
-  ct_format format = formats[take (&r, 1) % 5];
+  ct_format format = formats[take (&r, 1) % 6];
   ct_params p;
   ct_params_init (&p);
   p.n_particles = 1 + (int) (take (&r, 1) % 40);

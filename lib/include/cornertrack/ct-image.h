@@ -24,7 +24,8 @@ typedef struct {
  * memory order; X is a padding byte. I420 is planar Y, U, V with 2x2
  * subsampled chroma; NV12 is Y then interleaved UV, likewise subsampled.
  * GRAY8 is one luma plane, for cameras without colour: its pixels are
- * histogrammed as the grey RGB (Y, Y, Y). */
+ * histogrammed as the grey RGB (Y, Y, Y). YUY2 is packed Y0 U Y1 V, a
+ * chroma sample to two pixels of a row, as webcams send it. */
 typedef enum {
   CT_FORMAT_RGB,
   CT_FORMAT_BGR,
@@ -38,11 +39,12 @@ typedef enum {
   CT_FORMAT_ABGR,
   CT_FORMAT_I420,
   CT_FORMAT_NV12,
-  CT_FORMAT_GRAY8
+  CT_FORMAT_GRAY8,
+  CT_FORMAT_YUY2
 } ct_format;
 
 /* A colour frame: planes[0..n) with their strides. Packed formats use plane 0;
- * I420 uses Y, U, V; NV12 uses Y, UV; GRAY8 plane 0. */
+ * I420 uses Y, U, V; NV12 uses Y, UV; GRAY8 and YUY2 plane 0. */
 typedef struct {
   ct_format format;
   int width;

@@ -157,7 +157,8 @@ ct_timing ct_tracker_get_timing (const ct_tracker *t);
 
 /* Writes the BT.601 limited-range luma of a packed RGB-family frame into dst
  * (width x height, dst_stride bytes a row); for I420, NV12 and GRAY8 copies the
- * plane. Matches the Y that a YUV conversion of the same frame carries. */
+ * plane, for YUY2 its Y bytes. Matches the Y that a YUV conversion of the
+ * same frame carries. */
 ct_status ct_frame_to_gray (const ct_frame *frame, uint8_t *dst,
     int dst_stride, ct_error *err);
 
