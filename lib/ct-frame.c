@@ -10,6 +10,9 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "ct-error-private.h"
 
@@ -60,42 +63,49 @@ ct_yuv_to_rgb (int y, int u, int v, int rgb[3])
   rgb[2] = o[2];
 }
 
-/* One row of an I420 or NV12 frame: its luma and its chroma samples, U at
- * u[(x / 2) * step] and V at v[(x / 2) * step]. */
+/* One row of an I420, NV12 or YUY2 frame: its luma at y[x * ystep], and
+ * its chroma samples, U at u[(x / 2) * step] and V at v[(x / 2) * step].
+ * Only I420 and NV12 have a luma plane (ystep 1), which the vector paths
+ * take. */
 typedef struct {
   const uint8_t *y, *u, *v;
-  int step;
+  int step, ystep;
 } yuv_row;
 
 static yuv_row
 yuv_row_at (const ct_frame *f, int y)
 {
-  bool planar = f->format == CT_FORMAT_I420;
   yuv_row r;
   r.y = f->planes[0] + (size_t) y * f->strides[0];
-  r.u = f->planes[1] + (size_t) (y / 2) * f->strides[1];
-  r.v = planar ? f->planes[2] + (size_t) (y / 2) * f->strides[2] : r.u + 1;
-  r.step = planar ? 1 : 2;
+  r.ystep = 1;
+  if (f->format == CT_FORMAT_YUY2) {
+    /* Y0 U Y1 V: a pair's chroma in its own row. */
+    r.u = r.y + 1;
+    r.v = r.y + 3;
+    r.step = 4;
+    r.ystep = 2;
+  } else if (f->format == CT_FORMAT_I420) {
+    r.u = f->planes[1] + (size_t) (y / 2) * f->strides[1];
+    r.v = f->planes[2] + (size_t) (y / 2) * f->strides[2];
+    r.step = 1;
+  } else {
+    r.u = f->planes[1] + (size_t) (y / 2) * f->strides[1];
+    r.v = r.u + 1;
+    r.step = 2;
+  }
   return r;
+}
+
+static inline int
+luma_at (const yuv_row *r, int x)
+{
+  return r->y[x * r->ystep];
 }
 
 static inline chroma_terms
 chroma_at (const yuv_row *r, int x)
 {
   return chroma_of (r->u[(x / 2) * r->step], r->v[(x / 2) * r->step]);
-}
-
-/* Pixel x of a YUY2 row: its luma, and its pair's chroma terms. */
-static inline int
-yuy2_luma (const uint8_t *row, int x)
-{
-  return row[2 * x];
-}
-
-static inline chroma_terms
-yuy2_chroma (const uint8_t *row, int x)
-{
-  return chroma_of (row[4 * (x / 2) + 1], row[4 * (x / 2) + 3]);
 }
 
 /* Inline for ct_frame_to_gray's loop: a call per pixel to the exported
@@ -260,31 +270,26 @@ row_rgb (const ct_frame *f, int y, int x0, int x1, uint8_t *out)
       out[0] = out[1] = out[2] = row[x];
     return;
   }
-  if (f->format == CT_FORMAT_YUY2) {
-    for (int x = x0; x < x1; x++, out += 3)
-      put_rgb (out, yuy2_luma (row, x), yuy2_chroma (row, x));
-    return;
-  }
   /* The detector converts whole frames, two pixels to a chroma sample:
    * blocks, then a loop over the pairs left, with no test in it. */
   yuv_row yr = yuv_row_at (f, y);
   int x = x0;
   if (x & 1) {
-    put_rgb (out, yr.y[x], chroma_at (&yr, x));
+    put_rgb (out, luma_at (&yr, x), chroma_at (&yr, x));
     out += 3;
     x++;
   }
-  int end = yr.step == 1 ? rgb_blocks (&yr, x, x1, 1, out)
+  int end = yr.ystep != 1 ? x : yr.step == 1 ? rgb_blocks (&yr, x, x1, 1, out)
       : rgb_blocks (&yr, x, x1, 2, out);
   out += 3 * (end - x);
   x = end;
   for (; x + 1 < x1; x += 2, out += 6) {
     chroma_terms t = chroma_at (&yr, x);
-    put_rgb (out, yr.y[x], t);
-    put_rgb (out + 3, yr.y[x + 1], t);
+    put_rgb (out, luma_at (&yr, x), t);
+    put_rgb (out + 3, luma_at (&yr, x + 1), t);
   }
   if (x < x1)
-    put_rgb (out, yr.y[x], chroma_at (&yr, x));
+    put_rgb (out, luma_at (&yr, x), chroma_at (&yr, x));
 }
 
 /* The 3-bit level of one channel from its 16.16 value, as clamp255 and
@@ -304,7 +309,7 @@ yuv_bin (int c, chroma_terms t)
       | level3 (c + t.b));
 }
 
-/* fill_row for I420 and NV12: ct_yuv_to_rgb's arithmetic straight into
+/* fill_row for I420, NV12 and YUY2: ct_yuv_to_rgb's arithmetic straight into
  * bins, with no packed RGB row between, since on 1080p video the
  * conversion was a fifth of the frame's time; a whole block of the map
  * through yuv_planes' vectors. */
@@ -312,7 +317,7 @@ static void
 fill_row_yuv (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 {
   yuv_row yr = yuv_row_at (f, y);
-  if (x1 - x0 == CT_BINMAP_BLOCK && (x0 & 1) == 0) {
+  if (x1 - x0 == CT_BINMAP_BLOCK && (x0 & 1) == 0 && yr.ystep == 1) {
     uint8_t r[CT_BINMAP_BLOCK], g[CT_BINMAP_BLOCK], b[CT_BINMAP_BLOCK];
     if (yr.step == 1)
       yuv_planes (&yr, x0, CT_BINMAP_BLOCK, 1, r, g, b);
@@ -326,7 +331,7 @@ fill_row_yuv (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
   for (int x = x0; x < x1; x++) {
     if (x == x0 || (x & 1) == 0)
       t = chroma_at (&yr, x);
-    out[x] = yuv_bin (luma_term (yr.y[x]), t);
+    out[x] = yuv_bin (luma_term (luma_at (&yr, x)), t);
   }
 }
 
@@ -334,15 +339,9 @@ fill_row_yuv (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 static void
 fill_row (const ct_frame *f, int y, int x0, int x1, uint16_t *out)
 {
-  if (f->format == CT_FORMAT_I420 || f->format == CT_FORMAT_NV12) {
+  if (f->format == CT_FORMAT_I420 || f->format == CT_FORMAT_NV12
+      || f->format == CT_FORMAT_YUY2) {
     fill_row_yuv (f, y, x0, x1, out);
-    return;
-  }
-  if (f->format == CT_FORMAT_YUY2) {
-    const uint8_t *row = f->planes[0] + (size_t) y * f->strides[0];
-    for (int x = x0; x < x1; x++)
-      out[x] = yuv_bin (luma_term (yuy2_luma (row, x)),
-          yuy2_chroma (row, x));
     return;
   }
   int r, g, b, bpp;
@@ -580,7 +579,7 @@ ct_frame_to_gray (const ct_frame *f, uint8_t *dst, int dst_stride,
     const uint8_t *in = f->planes[0] + (size_t) y * f->strides[0];
     if (f->format == CT_FORMAT_YUY2) {
       for (int x = 0; x < f->width; x++)
-        out[x] = (uint8_t) yuy2_luma (in, x);
+        out[x] = in[2 * x];
       continue;
     }
     if (!packed) {

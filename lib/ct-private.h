@@ -9,9 +9,6 @@
 #ifdef __SSE__
 #include <xmmintrin.h>
 #endif
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 #include "ct-box.h"
 #include "ct-klt.h"
