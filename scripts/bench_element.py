@@ -4,13 +4,19 @@
 2 threads: runs interleaved round by round, so that each ratio comes from one
 run on one machine state; prints the median over the rounds.
 
-    bench_element.py [--rounds 3] [--run LABEL EVAL PLUGIN_DIR THREADS ...]
+    bench_element.py [--rounds 3] [--detect | --peer]
+                     [--run LABEL EVAL PLUGIN_DIR THREADS ...]
 
 THREADS is the n-threads value, or - to leave it unset (for a build that has
 no such property). Without --run: this checkout's build with 1 and with 2.
 --detect adds the automatic pipeline on PETS (cornertrackdetect !
 cornertrack detections=motion, no initial boxes), for each run but the
 first's build: the detector's time is in the pipeline's fps only.
+--peer (with --detect) adds, each round, a peer pair on the same frames:
+OpenCV's HOG people detector with ByteTrack (scripts/auto_peers.py, PyPI's
+`trackers`, which scripts/evaluate.sh installs), whose fps leave its
+decoding out where cornertrack's pipeline fps hold it, and each automatic
+run's ratio to it.
 """
 import argparse
 import os
@@ -34,7 +40,17 @@ def main():
     ap.add_argument("--run", nargs=4, action="append",
                     metavar=("LABEL", "EVAL", "PLUGINS", "THREADS"))
     ap.add_argument("--detect", action="store_true")
+    ap.add_argument("--peer", action="store_true")
     args = ap.parse_args()
+    args.detect |= args.peer
+    if args.peer:
+        try:
+            import auto_peers  # noqa: F401
+            import trackers  # noqa: F401
+        except ImportError as e:
+            print(f"bench_element: --peer needs {e.name}: run "
+                  "scripts/evaluate.sh once", file=sys.stderr)
+            return 2
     if not os.path.isdir(ctscore.DATA):
         print(f"bench_element: no {ctscore.DATA}: skipped")
         return 77
@@ -56,6 +72,8 @@ def main():
                     figures.setdefault(("automatic", label), []).append(
                         tuple(float(x) for x in PIPELINE.search(
                             stdout).groups()))
+            if args.peer:
+                figures.setdefault("peer", []).append(peer_fps())
     print("| sequence | run | element fps | KLT ms | filter ms | fps / first "
           "run's |")
     print("|---|---|---|---|---|---|")
@@ -72,11 +90,17 @@ def main():
     if auto:
         print("\nThe automatic pipeline on pets09_s2l1 1-400 (decode, "
               "convert, detect, track):\n")
-        print("| run | pipeline fps | element fps |")
-        print("|---|---|---|")
+        peer = statistics.median(figures["peer"]) if args.peer else None
+        print("| run | pipeline fps | element fps |"
+              + (" pipeline fps / HOG + ByteTrack's |" if peer else ""))
+        print("|---|---|---|" + ("---|" if peer else ""))
         for label, v in auto:
             pipe, elem = (statistics.median(x) for x in zip(*v))
-            print(f"| {label} | {pipe:.1f} | {elem:.1f} |")
+            print(f"| {label} | {pipe:.1f} | {elem:.1f} |"
+                  + (f" {pipe / peer:.1f} |" if peer else ""))
+        if peer:
+            print(f"| HOG + ByteTrack (detection and tracking) | {peer:.1f} "
+                  "| | 1.0 |")
     return 0
 
 
@@ -96,6 +120,14 @@ def automatic(out, binary, plugins, threads):
            "--prop", f"n-threads={threads}"]
     return subprocess.run(cmd, env=env, capture_output=True, text=True,
                           check=True).stdout
+
+
+def peer_fps():
+    """HOG + ByteTrack's detection and tracking fps on PETS 1-400."""
+    import auto_peers  # needs OpenCV's Python module and `trackers`
+    folder, video, last = ctscore.MULTI["pets09_s2l1"]
+    return auto_peers.run(os.path.join(ctscore.DATA, folder, video), last,
+                          "HOG", "ByteTrack")[1]
 
 
 if __name__ == "__main__":
