@@ -26,11 +26,14 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
 {
   const ct_params *p = ctx->p;
   ct_box b = tg->box;
+  ct_pt before = tg->proposed;
   tg->box_rho = -1.0;
+  tg->proposed.x = tg->proposed.y = 0.0f;
   /* Mean shift cannot see the part of a box outside the image and pulls it
    * back in: a target leaving the frame would stay at its edge. */
   if (p->colour_search == CT_COLOUR_SEARCH_OFF
-      || (p->colour_search == CT_COLOUR_SEARCH_LOST && followed >= 2)
+      || (p->colour_search == CT_COLOUR_SEARCH_LOST
+          && followed >= CT_SEARCH_HELD)
       || !ct_box_inside (b, obs->width, obs->height))
     return;
   float reach = fmaxf (b.w, b.h);
@@ -54,12 +57,22 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   }
   if (!(rho > rho0 + CT_SEARCH_GAIN_MARGIN))
     return;
+  float dx = s.x - b.x, dy = s.y - b.y;
+  tg->proposed.x = dx;
+  tg->proposed.y = dy;
+  /* Against corners that KLT follows, one frame's pull is not enough: in a
+   * weak basin (a target that shares its colours with what surrounds it)
+   * the search's gains are noise, each shift carries the corners off their
+   * features, and KLT keeps them there. A box the corners let drift off its
+   * target is pulled back the same way frame after frame. */
+  if (followed >= CT_SEARCH_HELD && before.x * dx + before.y * dy <= 0.0f)
+    return;
   /* The shift stays out of the box's velocity, which remains the corners'
    * measured motion: fed back, each correction was taken for motion and the
    * box overshot. */
   tg->box_rho = rho;
   tg->box = s;
-  shift_target (tg, p, s.x - b.x, s.y - b.y);
+  shift_target (tg, p, dx, dy);
 }
 
 void

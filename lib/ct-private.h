@@ -431,6 +431,8 @@ typedef struct {
                       * the square roots of its bins (ct_hist_sqrt) */
   float *model;      /* 512: the whole box's colour, for the box search */
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
+  ct_pt proposed;    /* the shift the box search proposed last frame, (0, 0)
+                      * where it proposed none */
   ct_keymodel keys;  /* its first box's keypoints (keypoint_recovery) */
 
   float box_vx, box_vy; /* the box's last measured motion, px per frame,
@@ -621,10 +623,17 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
 
 /* ---- the box's colour search (ct-colour-search.c) ---- */
 
+/* With this many corners followed by KLT, the corners hold the box:
+ * colour_search `lost` does not search, and `always` takes a shift only
+ * where the frame before's search proposed one the same way. */
+#define CT_SEARCH_HELD 2
+
 /* Mean shift of tg's box towards tg->model, when ct_params.colour_search
  * asks for it given followed corners, from the box and, on a poor match,
  * also from last (the box of the frame before); on a better match the box,
- * the corners and their particles move together. Sets tg->box_rho. */
+ * the corners and their particles move together, unless the corners hold
+ * the box (CT_SEARCH_HELD) and the search of the frame before did not
+ * propose a shift the same way. Sets tg->box_rho and tg->proposed. */
 void ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed);
 

@@ -1002,9 +1002,11 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    *
    * Not in the paper: mean shift of the whole box towards its first colour
    * (a background-weighted RGB histogram), from where the corners put it;
-   * on a better match the box and its corners move there. It keeps the box
-   * on targets KLT cannot follow: motion blur, smooth objects, walkers whose
-   * box holds more background corners than their own (docs/evaluation.md).
+   * on a better match the box and its corners move there (while KLT follows
+   * two corners or more, only when the frame before's search pulled the
+   * same way). It keeps the box on targets KLT cannot follow: motion blur,
+   * smooth objects, walkers whose box holds more background corners than
+   * their own (docs/evaluation.md).
    */
   g_object_class_install_property (gobject_class, PROP_COLOUR_SEARCH,
       g_param_spec_enum ("colour-search", "Colour search",

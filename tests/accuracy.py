@@ -37,10 +37,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # ADL-Rundle-6's MOTA was raised on 2026-12-24 (fifth stop), when a new
 # feature came to serve only a still target's lost corner (MOTA -0.209,
 # -0.236, -0.196; over 24 seeds -0.177 against -0.251, every seed better).
+# Freeman1's and suv's were raised on 2026-12-24 (seventh stop), when a
+# shift against followed corners came to need a second pull (freeman1
+# 0.223, 0.230, 0.215; suv 0.287, 0.351, 0.310). Subway's stays: its seeds
+# 1-3 (0.235, 0.230, 0.513) fall in two groups, and the rule gives 0.139.
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
-    "otb_deer": 0.475, "otb_freeman1": 0.167, "otb_motorrolling": 0.094,
-    "otb_subway": 0.170, "otb_suv": 0.260, "vot2015_ball1": 0.733,
+    "otb_deer": 0.475, "otb_freeman1": 0.173, "otb_motorrolling": 0.094,
+    "otb_subway": 0.170, "otb_suv": 0.266, "vot2015_ball1": 0.733,
     "vot_bag": 0.448,
 }
 MIN_MOT = {

@@ -537,6 +537,55 @@ START_TEST (test_search_from_last_box)
 }
 END_TEST
 
+START_TEST (test_held_box_shifts_on_a_second_pull)
+{
+  /* The box stands 5.5 px right of the square. With two corners or more
+   * followed, one frame's pull leaves it there; the next frame's, the same
+   * way, moves it, corners and particles too; a pull against the frame
+   * before's does not. With fewer followed the first pull moves it. A
+   * search that gains nothing proposes nothing. */
+  static uint16_t bins[60 * 60];
+  ct_binmap m = square_map (bins);
+  static float model[CT_HIST_BINS], scratch[2 * CT_HIST_BINS];
+  ct_box truth = { 21.5f, 21.5f, 16, 16 }, off = { 27, 21.5f, 16, 16 };
+  ct_box_model (&m, truth, 8.0f, CT_COLOUR_MODEL_BACKGROUND,
+      model, scratch);
+  ct_params p;
+  ct_params_init (&p);
+  p.n_corners = 1;
+  p.n_particles = 1;
+  ck_assert_int_eq (p.colour_search, CT_COLOUR_SEARCH_ALWAYS);
+  ct_step_ctx ctx = { .p = &p, .box_scratch = scratch };
+  ct_observation obs = { .map = &m, .width = 60, .height = 60 };
+  ct_pt est = { 35, 30 }, particle = { 35, 30 };
+  ct_target tg = { .box = off, .model = model, .est = &est,
+    .particles = &particle };
+  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD);
+  ck_assert_float_eq (tg.box.x, off.x);
+  ck_assert_float_eq (est.x, 35.0f);
+  ck_assert_float_lt (tg.proposed.x, -4.0f);
+  ck_assert_double_eq (tg.box_rho, ct_box_similarity (&m, off, model,
+          scratch));
+  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD);
+  ck_assert_float_eq_tol (tg.box.x, truth.x, 1.0f);
+  ck_assert_float_eq_tol (est.x, 35.0f + tg.box.x - off.x, 1e-4f);
+  ck_assert_float_eq_tol (particle.x, est.x, 1e-4f);
+  /* At the square, nothing to gain. */
+  ct_target_search_box (&tg, &obs, &ctx, tg.box, CT_SEARCH_HELD);
+  ck_assert_float_eq (tg.proposed.x, 0.0f);
+  ck_assert_float_eq (tg.proposed.y, 0.0f);
+  /* The frame before pulled the other way. */
+  tg.box = off;
+  tg.proposed.x = 3.0f;
+  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD);
+  ck_assert_float_eq (tg.box.x, off.x);
+  /* Corners too few to hold the box: the first pull moves it. */
+  tg.proposed.x = tg.proposed.y = 0.0f;
+  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD - 1);
+  ck_assert_float_eq_tol (tg.box.x, truth.x, 1.0f);
+}
+END_TEST
+
 START_TEST (test_model_update)
 {
   /* The square turns from bin 7 to bin 8: a track that holds takes 1% of
@@ -1051,6 +1100,7 @@ math_suite (void)
   tcase_add_test (ms, test_box_histogram_grid);
   tcase_add_test (ms, test_mean_shift_converges);
   tcase_add_test (ms, test_search_from_last_box);
+  tcase_add_test (ms, test_held_box_shifts_on_a_second_pull);
   tcase_add_test (ms, test_model_update);
   suite_add_tcase (s, ms);
   TCase *init = tcase_create ("init");

@@ -31,7 +31,10 @@ typedef enum {
   CT_COLOUR_SEARCH_OFF,    /* the box moves with its corners only */
   CT_COLOUR_SEARCH_LOST,   /* mean shift when fewer than two corners were
                             * followed, where the box would only coast */
-  CT_COLOUR_SEARCH_ALWAYS  /* mean shift from the corners' box every frame */
+  CT_COLOUR_SEARCH_ALWAYS  /* mean shift from the corners' box every frame;
+                            * while two corners or more are followed, a
+                            * shift is taken only when the frame before's
+                            * search proposed one the same way */
 } ct_colour_search;
 
 /* What the colour search's model weighs down (ct_params.colour_model). */
