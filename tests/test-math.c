@@ -500,29 +500,47 @@ START_TEST (test_mean_shift_converges)
 }
 END_TEST
 
+/* A box search over square_map, its model from the square's box. The
+ * context and observation point into the fixture, which stays put. */
+typedef struct {
+  uint16_t bins[60 * 60];
+  float model[CT_HIST_BINS], scratch[2 * CT_HIST_BINS];
+  ct_binmap map;
+  ct_params p;
+  ct_step_ctx ctx;
+  ct_observation obs;
+} search_fixture;
+
+static const ct_box square_box = { 21.5f, 21.5f, 16, 16 };
+
+static void
+search_fixture_init (search_fixture *f, int n_particles)
+{
+  f->map = square_map (f->bins);
+  ct_box_model (&f->map, square_box, 8.0f, CT_COLOUR_MODEL_BACKGROUND,
+      f->model, f->scratch);
+  ct_params_init (&f->p);
+  f->p.n_corners = 1;
+  f->p.n_particles = n_particles;
+  f->ctx = (ct_step_ctx) { .p = &f->p, .box_scratch = f->scratch };
+  f->obs = (ct_observation) { .map = &f->map, .width = 60, .height = 60 };
+}
+
 START_TEST (test_search_from_last_box)
 {
   /* The box coasted 20 px past the square, out of mean shift's reach from
    * there: the search from the box of the frame before finds it, and moves
    * the corners and particles with the box. */
-  static uint16_t bins[60 * 60];
-  ct_binmap m = square_map (bins);
-  static float model[CT_HIST_BINS], scratch[2 * CT_HIST_BINS];
-  ct_box truth = { 21.5f, 21.5f, 16, 16 };
-  ct_box_model (&m, truth, 8.0f, CT_COLOUR_MODEL_BACKGROUND,
-      model, scratch);
-  ct_params p;
-  ct_params_init (&p);
-  p.n_corners = 1;
-  p.n_particles = 2;
-  ct_step_ctx ctx = { .p = &p, .box_scratch = scratch };
-  ct_observation obs = { .map = &m, .width = 60, .height = 60 };
+  static search_fixture f;
+  search_fixture_init (&f, 2);
+  ct_box truth = square_box;
   ct_box last = { 23, 20, 16, 16 }, coasted = { 23, 40, 16, 16 };
   for (int from_last = 0; from_last < 2; from_last++) {
     ct_pt est = { 30, 48 }, particles[2] = { { 30, 48 }, { 31, 47 } };
-    ct_target tg = { .box = coasted, .model = model, .est = &est,
+    ct_target tg = { .box = coasted, .model = f.model, .est = &est,
       .particles = particles };
-    ct_target_search_box (&tg, &obs, &ctx, from_last ? last : coasted, 0);
+    ct_target_search_box (&tg, &f.obs, &f.ctx, from_last ? last : coasted,
+        0);
     if (!from_last) {
       ck_assert_float_gt (tg.box.y, 30.0f);
       continue;
@@ -544,44 +562,35 @@ START_TEST (test_held_box_shifts_on_a_second_pull)
    * way, moves it, corners and particles too; a pull against the frame
    * before's does not. With fewer followed the first pull moves it. A
    * search that gains nothing proposes nothing. */
-  static uint16_t bins[60 * 60];
-  ct_binmap m = square_map (bins);
-  static float model[CT_HIST_BINS], scratch[2 * CT_HIST_BINS];
-  ct_box truth = { 21.5f, 21.5f, 16, 16 }, off = { 27, 21.5f, 16, 16 };
-  ct_box_model (&m, truth, 8.0f, CT_COLOUR_MODEL_BACKGROUND,
-      model, scratch);
-  ct_params p;
-  ct_params_init (&p);
-  p.n_corners = 1;
-  p.n_particles = 1;
-  ck_assert_int_eq (p.colour_search, CT_COLOUR_SEARCH_ALWAYS);
-  ct_step_ctx ctx = { .p = &p, .box_scratch = scratch };
-  ct_observation obs = { .map = &m, .width = 60, .height = 60 };
+  static search_fixture f;
+  search_fixture_init (&f, 1);
+  ck_assert_int_eq (f.p.colour_search, CT_COLOUR_SEARCH_ALWAYS);
+  ct_box truth = square_box, off = { 27, 21.5f, 16, 16 };
   ct_pt est = { 35, 30 }, particle = { 35, 30 };
-  ct_target tg = { .box = off, .model = model, .est = &est,
+  ct_target tg = { .box = off, .model = f.model, .est = &est,
     .particles = &particle };
-  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD);
+  ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
   ck_assert_float_eq (tg.box.x, off.x);
   ck_assert_float_eq (est.x, 35.0f);
   ck_assert_float_lt (tg.proposed.x, -4.0f);
-  ck_assert_double_eq (tg.box_rho, ct_box_similarity (&m, off, model,
-          scratch));
-  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD);
+  ck_assert_double_eq (tg.box_rho, ct_box_similarity (&f.map, off, f.model,
+          f.scratch));
+  ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
   ck_assert_float_eq_tol (tg.box.x, truth.x, 1.0f);
   ck_assert_float_eq_tol (est.x, 35.0f + tg.box.x - off.x, 1e-4f);
   ck_assert_float_eq_tol (particle.x, est.x, 1e-4f);
   /* At the square, nothing to gain. */
-  ct_target_search_box (&tg, &obs, &ctx, tg.box, CT_SEARCH_HELD);
+  ct_target_search_box (&tg, &f.obs, &f.ctx, tg.box, CT_SEARCH_HELD);
   ck_assert_float_eq (tg.proposed.x, 0.0f);
   ck_assert_float_eq (tg.proposed.y, 0.0f);
   /* The frame before pulled the other way. */
   tg.box = off;
   tg.proposed.x = 3.0f;
-  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD);
+  ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
   ck_assert_float_eq (tg.box.x, off.x);
   /* Corners too few to hold the box: the first pull moves it. */
   tg.proposed.x = tg.proposed.y = 0.0f;
-  ct_target_search_box (&tg, &obs, &ctx, off, CT_SEARCH_HELD - 1);
+  ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD - 1);
   ck_assert_float_eq_tol (tg.box.x, truth.x, 1.0f);
 }
 END_TEST
