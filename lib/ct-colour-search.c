@@ -20,6 +20,25 @@ shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
   }
 }
 
+/* colour_model both: whether the object-surround model's search from b
+ * (reach px at most) also proposes a shift, the way of (dx, dy). The background model keeps
+ * the box off background seen inside it, the surround model off a
+ * look-alike that has the target's rarer colours; a shift both want is
+ * rarely either mistake (docs/parameters.md, "Both models"). True without
+ * that model. */
+static bool
+surround_agrees (const ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, ct_box b, float reach, float dx, float dy)
+{
+  if (tg->surround == NULL)
+    return true;
+  double rho0, rho;
+  ct_box s = ct_mean_shift (obs->map, obs->frame, b, tg->surround,
+      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho0, &rho);
+  return rho > rho0 + CT_SEARCH_GAIN_MARGIN
+      && (s.x - b.x) * dx + (s.y - b.y) * dy > 0.0f;
+}
+
 void
 ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed)
@@ -65,7 +84,9 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * the search's gains are noise, each shift carries the corners off their
    * features, and KLT keeps them there. A box the corners let drift off its
    * target is pulled back the same way frame after frame. */
-  if (followed >= CT_SEARCH_HELD && before.x * dx + before.y * dy <= 0.0f)
+  if (followed >= CT_SEARCH_HELD
+      && (before.x * dx + before.y * dy <= 0.0f
+          || !surround_agrees (tg, obs, ctx, b, reach, dx, dy)))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'
    * measured motion: fed back, each correction was taken for motion and the
@@ -73,6 +94,13 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   tg->box_rho = rho;
   tg->box = s;
   shift_target (tg, p, dx, dy);
+}
+
+static void
+blend (float *model, const float *cur, float a)
+{
+  for (int u = 0; u < CT_HIST_BINS; u++)
+    model[u] = (1.0f - a) * model[u] + a * cur[u];
 }
 
 void
@@ -92,6 +120,10 @@ ct_target_update_model (ct_target *tg, const ct_observation *obs,
   ct_binmap_fill_box (obs->map, obs->frame, ring);
   ct_box_model (obs->map, tg->box, m, p->colour_model, cur,
       ctx->box_scratch);
-  for (int u = 0; u < CT_HIST_BINS; u++)
-    tg->model[u] = (1.0f - a) * tg->model[u] + a * cur[u];
+  blend (tg->model, cur, a);
+  if (tg->surround != NULL) {
+    ct_box_model (obs->map, tg->box, m, CT_COLOUR_MODEL_SURROUND, cur,
+        ctx->box_scratch);
+    blend (tg->surround, cur, a);
+  }
 }

@@ -80,7 +80,7 @@ static const ct_param_range ranges[] = {
   INT_FIELD (estimate, CT_ESTIMATE_MMSE, CT_ESTIMATE_MAP),
   INT_FIELD (colour_search, CT_COLOUR_SEARCH_OFF, CT_COLOUR_SEARCH_ALWAYS),
   INT_FIELD (colour_model, CT_COLOUR_MODEL_BACKGROUND,
-      CT_COLOUR_MODEL_SURROUND),
+      CT_COLOUR_MODEL_BOTH),
   DOUBLE_FIELD (colour_hold, 0.0, 1.0),
   DOUBLE_FIELD (model_update, 0.0, 1.0),
   DOUBLE_FIELD (scale_gain, 0.0, 1.0),

@@ -238,8 +238,8 @@ void ct_particles_colour (const ct_binmap *map, const ct_pt *particles,
 /* ---- box-level colour search (ct-meanshift.c) ---- */
 
 /* The box's Epanechnikov-weighted histogram with the colours of the ring
- * margin px around it weighted down as kind says (ct_colour_model);
- * scratch holds 512 floats. */
+ * margin px around it weighted down as kind says (ct_colour_model; both:
+ * as background); scratch holds 512 floats. */
 void ct_box_model (const ct_binmap *map, ct_box b, float margin,
     ct_colour_model kind, float *model, float *scratch);
 
@@ -430,6 +430,8 @@ typedef struct {
   float *ref;        /* n_corners * 512: H*_{k-1}, colour reference, as
                       * the square roots of its bins (ct_hist_sqrt) */
   float *model;      /* 512: the whole box's colour, for the box search */
+  float *surround;   /* 512, colour_model both: the object-surround model
+                      * that a shift against followed corners needs too */
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
   ct_pt proposed;    /* the shift the box search proposed last frame, (0, 0)
                       * where it proposed none */

@@ -30,12 +30,14 @@ ct_target_alloc (ct_target *tg, const ct_params *p)
   tg->followed = calloc (n, sizeof *tg->followed);
   tg->ref = calloc (n * CT_HIST_BINS, sizeof *tg->ref);
   tg->model = calloc (CT_HIST_BINS, sizeof *tg->model);
+  bool both = p->colour_model == CT_COLOUR_MODEL_BOTH;
+  tg->surround = both ? calloc (CT_HIST_BINS, sizeof *tg->surround) : NULL;
   if (p->keypoint_recovery && !ct_keymodel_alloc (&tg->keys))
     return false;
   return tg->particles && tg->spare && tg->logw && tg->w && tg->logw_free
       && tg->logq && tg->index && tg->est && tg->prev && tg->assoc
       && tg->proposal && tg->published && tg->visible && tg->followed
-      && tg->ref && tg->model;
+      && tg->ref && tg->model && (tg->surround || !both);
 }
 
 void
@@ -57,6 +59,7 @@ ct_target_release (ct_target *tg)
   free (tg->followed);
   free (tg->ref);
   free (tg->model);
+  free (tg->surround);
   ct_keymodel_release (&tg->keys);
   memset (tg, 0, sizeof *tg);
 }
@@ -167,6 +170,9 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (box, m));
   ct_box_model (obs->map, box, m, ctx->p->colour_model, tg->model,
       ctx->box_scratch);
+  if (tg->surround != NULL)
+    ct_box_model (obs->map, box, m, CT_COLOUR_MODEL_SURROUND, tg->surround,
+        ctx->box_scratch);
   tg->box_rho = -1.0;
   tg->phase = CT_TARGET_ACTIVE;
 }

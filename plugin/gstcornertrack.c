@@ -888,6 +888,9 @@ gst_corner_track_colour_model_get_type (void)
     {CT_COLOUR_MODEL_SURROUND,
           "Each colour weighted by the posterior that it lies in the box "
           "rather than its ring (Possegger et al.)", "surround"},
+    {CT_COLOUR_MODEL_BOTH,
+          "The background model, a shift against followed corners wanted "
+          "by the surround model too", "both"},
     {0, NULL, NULL}
   };
   return enum_type (&type, "GstCornerTrackColourModel", values);
@@ -1021,8 +1024,11 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * seen inside it; `surround` keeps the colours a target shares with its
    * surroundings, and holds it better among look-alikes (a walker crossed
    * by another in the same clothes, a deer in its herd) while losing some
-   * targets set against their own background. docs/parameters.md measures
-   * both on every sequence.
+   * targets set against their own background. `both` searches with the
+   * background model, and while KLT follows two corners or more takes only
+   * a shift the surround model's search also proposes: most of surround's
+   * gains, few of its losses, and one more mean shift a frame for such
+   * targets. docs/parameters.md measures each on every sequence.
    */
   g_object_class_install_property (gobject_class, PROP_COLOUR_MODEL,
       g_param_spec_enum ("colour-model", "Colour model",

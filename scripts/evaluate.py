@@ -2,12 +2,13 @@
 ../shared/data/README.md, in one run, and writes the report's tables and
 plots (docs/eval/). Every sequence folder there is found by itself
 (ctscore.discover). Single targets also get CMT (../shared/peers/cmt.py), and
-cornertrack runs three times: with its defaults, as the paper's filter alone
-(colour-search=off), and with the search's object-surround model
-(colour-model=surround). Multi-target sequences are also run by the protocol
-"no initial boxes": cornertrack starts its own tracks, from cornertrackdetect
-and from moving features (auto-init=motion), beside detector and tracker
-pairs from PyPI's `trackers` (scripts/auto_peers.py). Run it through
+cornertrack runs four times: with its defaults, as the paper's filter alone
+(colour-search=off), with the search's object-surround model
+(colour-model=surround), and with both models (colour-model=both).
+Multi-target sequences are also run by the protocol "no initial boxes":
+cornertrack starts its own tracks, from cornertrackdetect and from moving
+features (auto-init=motion), beside detector and tracker pairs from PyPI's
+`trackers` (scripts/auto_peers.py). Run it through
 scripts/evaluate.sh, which builds the project and prepares the Python
 packages.
 
@@ -36,10 +37,11 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), ".."))
 ALL_PEERS = ["KCF", "CSRT", "MedianFlow", "MIL", "MOSSE", "MeanShift"]
 CMT = os.path.join(ROOT, "..", "shared", "peers", "cmt.py")
 # cornertrack's rows in the report: the defaults, the paper's filter, and
-# the search's other model (docs/parameters.md).
+# the search's other models (docs/parameters.md).
 VARIANTS = {"cornertrack": (), "cornertrack colour-search=off":
             ("colour-search=off",),
-            "cornertrack colour-model=surround": ("colour-model=surround",)}
+            "cornertrack colour-model=surround": ("colour-model=surround",),
+            "cornertrack colour-model=both": ("colour-model=both",)}
 # The protocol "no initial boxes": how cornertrack starts, and its peers.
 AUTO_VARIANTS = {"cornertrack, cornertrackdetect": ("--detect",),
                  "cornertrack, cornertrackdetect, colour-model=surround":

@@ -788,8 +788,8 @@ GST_START_TEST (test_property_ranges)
     g_free (name);
   }
   fail_unless (exposed >= 15, "only %d tracker properties", exposed);
-  /* The two-valued enums default as the library does, take their second
-   * value by its nick, and refuse the value past it. */
+  /* These enums default as the library does, take their last value by its
+   * nick, and refuse the value past it. */
   ct_params def;
   ct_params_init (&def);
   static const struct {
@@ -797,7 +797,7 @@ GST_START_TEST (test_property_ranges)
     gint last, def;
   } enums[] = {
     {"auto-init", "motion", CT_AUTO_INIT_MOTION, CT_AUTO_INIT_OFF},
-    {"colour-model", "surround", CT_COLOUR_MODEL_SURROUND,
+    {"colour-model", "both", CT_COLOUR_MODEL_BOTH,
         CT_COLOUR_MODEL_BACKGROUND},
   };
   fail_unless_equals_int (def.auto_init, enums[0].def);

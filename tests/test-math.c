@@ -595,6 +595,36 @@ START_TEST (test_held_box_shifts_on_a_second_pull)
 }
 END_TEST
 
+START_TEST (test_both_models_agree_on_a_shift)
+{
+  /* colour_model both: with corners followed, a second pull towards the
+   * square is not taken while the surround model's search pulls elsewhere
+   * (a model of the background right of the square), and is taken once it
+   * pulls the same way (a model of the square). */
+  static search_fixture f;
+  search_fixture_init (&f, 1);
+  static float surround[CT_HIST_BINS], scratch[CT_HIST_BINS];
+  ct_box off = { 27, 21.5f, 16, 16 }, elsewhere = { 40, 21.5f, 16, 16 };
+  ct_pt est = { 35, 30 }, particle = { 35, 30 };
+  ct_target tg = { .box = off, .model = f.model, .surround = surround,
+    .est = &est, .particles = &particle };
+  const ct_box *models[2] = { &elsewhere, &square_box };
+  for (int agree = 0; agree < 2; agree++) {
+    ct_box_model (&f.map, *models[agree], 8.0f, CT_COLOUR_MODEL_SURROUND,
+        surround, scratch);
+    tg.box = off;
+    tg.proposed.x = -5.0f;
+    tg.proposed.y = 0.0f;
+    ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
+    ck_assert_float_lt (tg.proposed.x, -4.0f);
+    if (agree)
+      ck_assert_float_eq_tol (tg.box.x, square_box.x, 1.0f);
+    else
+      ck_assert_float_eq (tg.box.x, off.x);
+  }
+}
+END_TEST
+
 START_TEST (test_model_update)
 {
   /* The square turns from bin 7 to bin 8: a track that holds takes 1% of
@@ -1110,6 +1140,7 @@ math_suite (void)
   tcase_add_test (ms, test_mean_shift_converges);
   tcase_add_test (ms, test_search_from_last_box);
   tcase_add_test (ms, test_held_box_shifts_on_a_second_pull);
+  tcase_add_test (ms, test_both_models_agree_on_a_shift);
   tcase_add_test (ms, test_model_update);
   suite_add_tcase (s, ms);
   TCase *init = tcase_create ("init");

@@ -42,10 +42,14 @@ typedef enum {
   CT_COLOUR_MODEL_BACKGROUND, /* the ring's colours, by their share of it:
                                * Ning et al.'s corrected background-weighted
                                * histogram (2012) */
-  CT_COLOUR_MODEL_SURROUND    /* each colour by the posterior that a pixel
+  CT_COLOUR_MODEL_SURROUND,   /* each colour by the posterior that a pixel
                                * of it lies in the box rather than its ring:
                                * Possegger et al.'s object-surround model
                                * (2015) */
+  CT_COLOUR_MODEL_BOTH        /* the background model's, and a shift
+                               * against followed corners (CT_SEARCH_HELD)
+                               * also proposed by the surround model's
+                               * search */
 } ct_colour_model;
 
 /* How targets start without a detector (ct_params.auto_init). */
