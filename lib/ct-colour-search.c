@@ -21,11 +21,11 @@ shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
 }
 
 /* colour_model both: whether the object-surround model's search from b
- * (reach px at most) also proposes a shift, the way of (dx, dy). The background model keeps
- * the box off background seen inside it, the surround model off a
- * look-alike that has the target's rarer colours; a shift both want is
- * rarely either mistake (docs/parameters.md, "Both models"). True without
- * that model. */
+ * (reach px at most) also proposes a shift, the way of (dx, dy). The
+ * background model keeps the box off background seen inside it, the
+ * surround model off a look-alike that has the target's rarer colours; a
+ * shift both want is rarely either mistake (docs/parameters.md, "Both
+ * models"). True without that model. */
 static bool
 surround_agrees (const ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box b, float reach, float dx, float dy)

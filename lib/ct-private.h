@@ -627,15 +627,17 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
 
 /* With this many corners followed by KLT, the corners hold the box:
  * colour_search `lost` does not search, and `always` takes a shift only
- * where the frame before's search proposed one the same way. */
+ * where the frame before's search proposed one the same way (and, with
+ * colour_model both, the surround model's search too). */
 #define CT_SEARCH_HELD 2
 
 /* Mean shift of tg's box towards tg->model, when ct_params.colour_search
  * asks for it given followed corners, from the box and, on a poor match,
  * also from last (the box of the frame before); on a better match the box,
  * the corners and their particles move together, unless the corners hold
- * the box (CT_SEARCH_HELD) and the search of the frame before did not
- * propose a shift the same way. Sets tg->box_rho and tg->proposed. */
+ * the box (CT_SEARCH_HELD) and the search of the frame before, or with
+ * tg->surround that model's search, did not propose a shift the same way.
+ * Sets tg->box_rho and tg->proposed. */
 void ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed);
 
