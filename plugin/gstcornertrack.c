@@ -871,7 +871,9 @@ gst_corner_track_colour_search_get_type (void)
     {CT_COLOUR_SEARCH_OFF, "Corners only, as in the paper", "off"},
     {CT_COLOUR_SEARCH_LOST,
         "Only when fewer than two corners were followed", "lost"},
-    {CT_COLOUR_SEARCH_ALWAYS, "Every frame", "always"},
+    {CT_COLOUR_SEARCH_ALWAYS,
+        "Every frame; against two or more followed corners, a shift only "
+        "on a second pull the same way", "always"},
     {0, NULL, NULL}
   };
   return enum_type (&type, "GstCornerTrackColourSearch", values);
