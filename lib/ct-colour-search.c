@@ -116,14 +116,11 @@ ct_target_update_model (ct_target *tg, const ct_observation *obs,
       || !(tg->box_rho >= p->colour_hold)
       || !ct_box_inside (ring, obs->width, obs->height))
     return;
-  float *cur = ctx->box_scratch + CT_HIST_BINS;
+  float *cur = ctx->box_scratch + CT_HIST_BINS, cur_surround[CT_HIST_BINS];
   ct_binmap_fill_box (obs->map, obs->frame, ring);
-  ct_box_model (obs->map, tg->box, m, p->colour_model, cur,
-      ctx->box_scratch);
+  ct_box_models (obs->map, tg->box, m, p->colour_model, cur,
+      tg->surround != NULL ? cur_surround : NULL, ctx->box_scratch);
   blend (tg->model, cur, a);
-  if (tg->surround != NULL) {
-    ct_box_model (obs->map, tg->box, m, CT_COLOUR_MODEL_SURROUND, cur,
-        ctx->box_scratch);
-    blend (tg->surround, cur, a);
-  }
+  if (tg->surround != NULL)
+    blend (tg->surround, cur_surround, a);
 }

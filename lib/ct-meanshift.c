@@ -163,13 +163,18 @@ surround_weights (float *model, const float *ring, ct_box b, float margin)
 }
 
 void
-ct_box_model (const ct_binmap *map, ct_box b, float margin,
-    ct_colour_model kind, float *model, float *scratch)
+ct_box_models (const ct_binmap *map, ct_box b, float margin,
+    ct_colour_model kind, float *model, float *surround, float *scratch)
 {
   memset (model, 0, CT_HIST_BINS * sizeof *model);
   memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
   float in_box = ct_box_histogram (map, b, model);
   ct_ring_histogram (map, b, margin, scratch);
+  if (surround != NULL) {
+    memcpy (surround, model, CT_HIST_BINS * sizeof *surround);
+    ct_hist_normalise (surround, in_box);
+    surround_weights (surround, scratch, b, margin);
+  }
   if (kind == CT_COLOUR_MODEL_SURROUND) {
     ct_hist_normalise (model, in_box);
     surround_weights (model, scratch, b, margin);
@@ -188,6 +193,13 @@ ct_box_model (const ct_binmap *map, ct_box b, float margin,
     total += model[u];
   }
   ct_hist_normalise (model, total);
+}
+
+void
+ct_box_model (const ct_binmap *map, ct_box b, float margin,
+    ct_colour_model kind, float *model, float *scratch)
+{
+  ct_box_models (map, b, margin, kind, model, NULL, scratch);
 }
 
 double

@@ -243,6 +243,11 @@ void ct_particles_colour (const ct_binmap *map, const ct_pt *particles,
 void ct_box_model (const ct_binmap *map, ct_box b, float margin,
     ct_colour_model kind, float *model, float *scratch);
 
+/* ct_box_model, and where surround is not NULL the object-surround model
+ * into it too, from the same two histograms (colour_model both). */
+void ct_box_models (const ct_binmap *map, ct_box b, float margin,
+    ct_colour_model kind, float *model, float *surround, float *scratch);
+
 /* The box's Epanechnikov-weighted histogram over the ellipse inscribed in
  * it, added to hist (not normalised); returns the sum of the weights. An
  * ellipse of four times CT_SEARCH_SAMPLES pixels or more is read on a grid

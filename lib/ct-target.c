@@ -168,11 +168,8 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
 
   float m = (float) ctx->p->region_margin;
   ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (box, m));
-  ct_box_model (obs->map, box, m, ctx->p->colour_model, tg->model,
-      ctx->box_scratch);
-  if (tg->surround != NULL)
-    ct_box_model (obs->map, box, m, CT_COLOUR_MODEL_SURROUND, tg->surround,
-        ctx->box_scratch);
+  ct_box_models (obs->map, box, m, ctx->p->colour_model, tg->model,
+      tg->surround, ctx->box_scratch);
   tg->box_rho = -1.0;
   tg->phase = CT_TARGET_ACTIVE;
 }

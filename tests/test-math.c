@@ -362,6 +362,12 @@ START_TEST (test_box_model_surround)
     sum += model[u];
   }
   ck_assert_double_eq_tol (sum, 1.0, 1e-5);
+  /* Both models from one pass over the box and its ring: the same bits. */
+  static float both[CT_HIST_BINS], both_surround[CT_HIST_BINS];
+  ct_box_models (&m, box, 8.0f, CT_COLOUR_MODEL_BOTH, both, both_surround,
+      scratch);
+  ck_assert_int_eq (memcmp (both, ning, sizeof both), 0);
+  ck_assert_int_eq (memcmp (both_surround, model, sizeof model), 0);
 }
 END_TEST
 
