@@ -20,23 +20,25 @@ shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
   }
 }
 
-/* colour_model both: whether the object-surround model's search from b
- * (reach px at most) also proposes a shift, the way of (dx, dy). The
- * background model keeps the box off background seen inside it, the
- * surround model off a look-alike that has the target's rarer colours; a
- * shift both want is rarely either mistake (docs/parameters.md, "Both
+/* colour_model both: whether the object-surround model matches b moved by
+ * (dx, dy) no worse than b itself. The background model keeps the box off
+ * background seen inside it, the surround model off a look-alike that
+ * lacks the target's rarer colours; a shift the one wants and the other
+ * does not refuse is rarely either mistake (docs/parameters.md, "Both
  * models"). True without that model. */
 static bool
-surround_agrees (const ct_target *tg, const ct_observation *obs,
-    ct_step_ctx *ctx, ct_box b, float reach, float dx, float dy)
+surround_allows (const ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, ct_box b, float dx, float dy)
 {
   if (tg->surround == NULL)
     return true;
-  double rho0, rho;
-  ct_box s = ct_mean_shift (obs->map, obs->frame, b, tg->surround,
-      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho0, &rho);
-  return rho > rho0 + CT_SEARCH_GAIN_MARGIN
-      && (s.x - b.x) * dx + (s.y - b.y) * dy > 0.0f;
+  ct_box s = { b.x + dx, b.y + dy, b.w, b.h };
+  ct_binmap_fill_box (obs->map, obs->frame, b);
+  double here = ct_box_similarity (obs->map, b, tg->surround,
+      ctx->box_scratch);
+  ct_binmap_fill_box (obs->map, obs->frame, s);
+  return ct_box_similarity (obs->map, s, tg->surround, ctx->box_scratch)
+      >= here;
 }
 
 void
@@ -86,7 +88,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * target is pulled back the same way frame after frame. */
   if (followed >= CT_SEARCH_HELD
       && (before.x * dx + before.y * dy <= 0.0f
-          || !surround_agrees (tg, obs, ctx, b, reach, dx, dy)))
+          || !surround_allows (tg, obs, ctx, b, dx, dy)))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'
    * measured motion: fed back, each correction was taken for motion and the

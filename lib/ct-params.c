@@ -30,10 +30,11 @@ ct_params_init (ct_params *p)
   p->proposal_correction = 0;
   p->estimate = CT_ESTIMATE_MMSE;
   p->colour_search = CT_COLOUR_SEARCH_ALWAYS;
-  p->colour_model = CT_COLOUR_MODEL_BACKGROUND;
+  p->colour_model = CT_COLOUR_MODEL_BOTH;
   p->colour_hold = 0.6;
   p->model_update = 0.01;
   p->scale_gain = 0.25;
+  p->perspective = 1;
   p->duplicate_iou = 0.2;
   p->max_targets = 64;
   p->lost_fraction = 0.25;
@@ -84,6 +85,7 @@ static const ct_param_range ranges[] = {
   DOUBLE_FIELD (colour_hold, 0.0, 1.0),
   DOUBLE_FIELD (model_update, 0.0, 1.0),
   DOUBLE_FIELD (scale_gain, 0.0, 1.0),
+  INT_FIELD (perspective, 0, 1),
   DOUBLE_FIELD (duplicate_iou, 1e-6, 1.0),
   INT_FIELD (max_targets, 1, 1024),
   DOUBLE_FIELD (lost_fraction, 0.0, 1.0),

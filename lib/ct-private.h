@@ -386,6 +386,24 @@ ct_proposal_jumps (const ct_corner_proposal *pr)
 bool ct_prior_inside (const ct_pt *prev, const ct_pt *cur,
     const ct_corner_proposal *pr, int n, double window);
 
+/* ---- the ground plane (ct-ground.c) ---- */
+
+/* The sums of the first boxes' centre rows y and heights h. */
+typedef struct {
+  double n, sy, sh, syy, syh, shh;
+} ct_ground;
+
+void ct_ground_reset (ct_ground *g);
+/* Adds an object's first box, unless it meets the edge of a frame of
+ * width x height. */
+void ct_ground_add (ct_ground *g, ct_box first, int width, int height);
+/* The line h = slope y + intercept through the first boxes, when at least
+ * three give a slope positive at the 5% level (one-sided t test). */
+bool ct_ground_fit (const ct_ground *g, double *slope, double *intercept);
+/* box, scaled about its centre to the height the line gives there for the
+ * object whose first box was first; box itself without a line. */
+ct_box ct_ground_box (const ct_ground *g, ct_box box, ct_box first);
+
 /* ---- targets (ct-target.c) ---- */
 
 /* What a corner is associated with, across frames. */
@@ -463,6 +481,10 @@ typedef struct {
   ct_box seen_box;
   float seen_vx, seen_vy;
   int unseen;
+
+  ct_box first;      /* its box when it was added: its size for the ground
+                      * plane (ct-ground.c) */
+  bool grounded;     /* first has been offered to the ground plane */
 
   double step_ms;    /* its last step's time: the pool takes the dearest
                       * first (ct-tracker.c) */

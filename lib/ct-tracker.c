@@ -66,6 +66,7 @@ struct ct_tracker {
   ct_orb *orb;          /* keypoint_recovery's, or NULL when off */
   ct_recover_scratch recover;
   int search_from;      /* the slot the next lost target is sought from */
+  ct_ground ground;     /* the first boxes, for the published boxes' size */
 };
 
 static double
@@ -273,6 +274,8 @@ ct_tracker_add_target (ct_tracker *t, const ct_box *box,
   tg->hits = tg->misses = 0;
   tg->reid_pending = false;
   tg->seen_box = *box;
+  tg->first = *box;
+  tg->grounded = false;
   tg->seen_vx = tg->seen_vy = 0.0f;
   tg->unseen = 0;
   tg->confidence = 0.0f;
@@ -341,7 +344,14 @@ publish (ct_tracker *t)
     if (tg->phase != CT_TARGET_ACTIVE || tg->tentative)
       continue;
     ct_track_state state = ct_target_missed (tg) ? CT_TRACK_LOST : tg->state;
-    ct_track tr = { tg->id, tg->box, t->p.n_corners, tg->published,
+    /* A detection measures the box's size; without one the box keeps the
+     * first box's size but for its corners' damped scale, and the ground
+     * plane, where there is one, knows the size better. Only the
+     * published box: a box sized so inside the tracker held its walkers
+     * worse (docs/parameters.md, "The ground plane"). */
+    ct_box box = t->p.perspective && tg->hits == 0
+        ? ct_ground_box (&t->ground, tg->box, tg->first) : tg->box;
+    ct_track tr = { tg->id, box, t->p.n_corners, tg->published,
       tg->confidence, state, tg->age, tg->since_confident };
     t->tracks[n++] = tr;
   }
@@ -368,6 +378,7 @@ ct_tracker_reset (ct_tracker *t)
   for (int i = 0; i < t->p.max_targets; i++)
     t->targets[i].phase = CT_TARGET_FREE;
   ct_gallery_clear (&t->gallery);
+  ct_ground_reset (&t->ground);
   ct_klt_reset (t->klt);
   if (t->autoinit != NULL)
     ct_autoinit_reset (t->autoinit);
@@ -391,18 +402,28 @@ ct_tracker_restart (ct_tracker *t)
     }
 }
 
+static void
+scale_box (ct_box *b, double sx, double sy)
+{
+  b->x = (float) (b->x * sx);
+  b->y = (float) (b->y * sy);
+  b->w = (float) (b->w * sx);
+  b->h = (float) (b->h * sy);
+}
+
 ct_status
 ct_tracker_rescale (ct_tracker *t, double sx, double sy, ct_error *err)
 {
   if (t == NULL || !(sx > 0 && sy > 0 && isfinite (sx) && isfinite (sy)))
     return ct_error_set (err, CT_ERR_INVALID, "rescale: bad factors");
   for (int i = 0; i < t->p.max_targets; i++) {
-    ct_box *b = &t->targets[i].box;
-    b->x = (float) (b->x * sx);
-    b->y = (float) (b->y * sy);
-    b->w = (float) (b->w * sx);
-    b->h = (float) (b->h * sy);
+    ct_target *tg = &t->targets[i];
+    scale_box (&tg->box, sx, sy);
+    scale_box (&tg->first, sx, sy);
+    /* Offered again in the new pixels on its new start. */
+    tg->grounded = false;
   }
+  ct_ground_reset (&t->ground);
   /* Features do not survive a resolution change: each target starts again
    * inside its scaled box. */
   ct_tracker_restart (t);
@@ -531,6 +552,9 @@ start_and_choose (ct_tracker *t, const ct_observation *obs)
       continue;
     ct_step_ctx *ctx = context_for (t, i, &t->workers[0], true);
     if (tg->phase == CT_TARGET_PENDING) {
+      if (!tg->grounded)
+        ct_ground_add (&t->ground, tg->first, obs->width, obs->height);
+      tg->grounded = true;
       ct_target_init (tg, obs, ctx);
       if (tg->box.w <= 0 || tg->box.h <= 0) {
         /* The whole initial box lies outside the frame. */

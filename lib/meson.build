@@ -51,6 +51,7 @@ ct_sources = files(
   'ct-estimate.c',
   'ct-follow.c',
   'ct-frame.c',
+  'ct-ground.c',
   'ct-init.c',
   'ct-meanshift.c',
   'ct-moving.c',

@@ -23,8 +23,10 @@
  * docs/evaluation.md: the box is also sought by mean shift towards its first
  * colour (#GstCornerTrack:colour-search), of two tracks that converge on one
  * object the worse is lost (#GstCornerTrack:duplicate-iou), and the corners'
- * scale change is damped (#GstCornerTrack:scale-gain). `colour-search=off
- * duplicate-iou=1 scale-gain=1` comes closest to the paper's filter alone.
+ * scale change is damped (#GstCornerTrack:scale-gain); where the first boxes
+ * show a ground plane, published boxes take its perspective size
+ * (#GstCornerTrack:perspective). `colour-search=off duplicate-iou=1
+ * scale-gain=1 perspective=false` comes closest to the paper's filter alone.
  *
  * Targets start from boxes: the #GstCornerTrack:targets property at start,
  * the #GstCornerTrack::add-target action signal at any time, or a
@@ -137,6 +139,7 @@ enum
   PROP_COLOUR_HOLD,
   PROP_MODEL_UPDATE,
   PROP_SCALE_GAIN,
+  PROP_PERSPECTIVE,
   PROP_DUPLICATE_IOU,
   PROP_N_THREADS,
   PROP_CAMERA_MOTION,
@@ -658,6 +661,7 @@ static const struct
   {PROP_COLOUR_HOLD, "colour_hold"},
   {PROP_MODEL_UPDATE, "model_update"},
   {PROP_SCALE_GAIN, "scale_gain"},
+  {PROP_PERSPECTIVE, "perspective"},
   {PROP_DUPLICATE_IOU, "duplicate_iou"},
   {PROP_N_THREADS, "n_threads"},
   {PROP_CAMERA_MOTION, "camera_motion"},
@@ -891,8 +895,8 @@ gst_corner_track_colour_model_get_type (void)
           "Each colour weighted by the posterior that it lies in the box "
           "rather than its ring (Possegger et al.)", "surround"},
     {CT_COLOUR_MODEL_BOTH,
-          "The background model, a shift against followed corners wanted "
-          "by the surround model too", "both"},
+          "The background model, a shift against followed corners only "
+          "where the surround model matches no worse", "both"},
     {0, NULL, NULL}
   };
   return enum_type (&type, "GstCornerTrackColourModel", values);
@@ -1022,15 +1026,15 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * GstCornerTrack:colour-model:
    *
    * How the colour search's model weighs down the colours of a ring around
-   * the first box. `background` (the default) keeps the box off background
-   * seen inside it; `surround` keeps the colours a target shares with its
+   * the first box. `background` keeps the box off background seen inside
+   * it; `surround` keeps the colours a target shares with its
    * surroundings, and holds it better among look-alikes (a walker crossed
    * by another in the same clothes, a deer in its herd) while losing some
-   * targets set against their own background. `both` searches with the
-   * background model, and while KLT follows two corners or more takes only
-   * a shift the surround model's search also proposes: most of surround's
-   * gains, few of its losses, and one more mean shift a frame for such
-   * targets. docs/parameters.md measures each on every sequence.
+   * targets set against their own background. `both` (the default)
+   * searches with the background model, and while KLT follows two corners
+   * or more refuses a shift that the surround model matches worse than
+   * where the box stands: most of surround's gains, few of its losses.
+   * docs/parameters.md measures each on every sequence.
    */
   g_object_class_install_property (gobject_class, PROP_COLOUR_MODEL,
       g_param_spec_enum ("colour-model", "Colour model",
@@ -1069,6 +1073,22 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
       tracker_pspec (PROP_SCALE_GAIN, "scale-gain", "Scale gain",
           "Fraction of the corners' scale change the box takes each frame "
           "(applies at start)"));
+  /**
+   * GstCornerTrack:perspective:
+   *
+   * Not in the paper. When three first boxes or more grow taller the lower
+   * they stand in the image, beyond chance (a still camera looking down on
+   * a ground plane, as surveillance cameras do; a one-sided t test at 5%),
+   * a published box that no detection sizes takes the height that line
+   * gives at its centre, in the proportion of its own first box, and keeps
+   * its aspect: a walker who walks away keeps matching his box. Only the
+   * published boxes change; off, they are the tracker's own.
+   */
+  g_object_class_install_property (gobject_class, PROP_PERSPECTIVE,
+      g_param_spec_boolean ("perspective", "Perspective",
+          "Size published boxes by the ground plane of the first boxes, "
+          "where they show one (applies at start)", def.perspective,
+          TRACKER_FLAGS));
   /**
    * GstCornerTrack:duplicate-iou:
    *

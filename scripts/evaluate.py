@@ -3,8 +3,9 @@
 plots (docs/eval/). Every sequence folder there is found by itself
 (ctscore.discover). Single targets also get CMT (../shared/peers/cmt.py), and
 cornertrack runs four times: with its defaults, as the paper's filter alone
-(colour-search=off), with the search's object-surround model
-(colour-model=surround), and with both models (colour-model=both).
+(colour-search=off perspective=false), with the search's object-surround
+model alone (colour-model=surround), and with its background model alone
+(colour-model=background, the default before 2026-12-24's eighth stop).
 Multi-target sequences are also run by the protocol "no initial boxes":
 cornertrack starts its own tracks, from cornertrackdetect and from moving
 features (auto-init=motion), beside detector and tracker pairs from PyPI's
@@ -38,10 +39,12 @@ ALL_PEERS = ["KCF", "CSRT", "MedianFlow", "MIL", "MOSSE", "MeanShift"]
 CMT = os.path.join(ROOT, "..", "shared", "peers", "cmt.py")
 # cornertrack's rows in the report: the defaults, the paper's filter, and
 # the search's other models (docs/parameters.md).
-VARIANTS = {"cornertrack": (), "cornertrack colour-search=off":
-            ("colour-search=off",),
+VARIANTS = {"cornertrack": (),
+            "cornertrack colour-search=off perspective=false":
+            ("colour-search=off", "perspective=false"),
             "cornertrack colour-model=surround": ("colour-model=surround",),
-            "cornertrack colour-model=both": ("colour-model=both",)}
+            "cornertrack colour-model=background":
+            ("colour-model=background",)}
 # The protocol "no initial boxes": how cornertrack starts, and its peers.
 AUTO_VARIANTS = {"cornertrack, cornertrackdetect": ("--detect",),
                  "cornertrack, cornertrackdetect, colour-model=surround":

@@ -41,15 +41,22 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # shift against followed corners came to need a second pull (freeman1
 # 0.223, 0.230, 0.215; suv 0.287, 0.351, 0.310). Subway's stays: its seeds
 # 1-3 (0.235, 0.230, 0.513) fall in two groups, and the rule gives 0.139.
+# On 2026-12-24 (eighth stop) colour_model both became the default and
+# published boxes took the ground plane's size: subway's seeds 1-3 went to
+# 0.514, 0.549, 0.513 (guard 0.475), deer's to 0.628, 0.639, 0.636 (0.546:
+# the mean less twice the 0.044 its eight seeds' spread gives a mean of
+# three), ADL-Rundle-6's MOTA to -0.106, -0.109, -0.134 and IDF1 to 0.380,
+# 0.397, 0.362 (-0.217 and 0.330), PETS's MOTA to 0.293, 0.296, 0.322
+# (0.204).
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
-    "otb_deer": 0.475, "otb_freeman1": 0.173, "otb_motorrolling": 0.094,
-    "otb_subway": 0.170, "otb_suv": 0.266, "vot2015_ball1": 0.733,
+    "otb_deer": 0.546, "otb_freeman1": 0.173, "otb_motorrolling": 0.094,
+    "otb_subway": 0.475, "otb_suv": 0.266, "vot2015_ball1": 0.733,
     "vot_bag": 0.448,
 }
 MIN_MOT = {
-    "pets09_s2l1": {"mota": 0.146, "idf1": 0.441},
-    "mot15_adl_rundle6_part": {"mota": -0.314, "idf1": 0.301},
+    "pets09_s2l1": {"mota": 0.204, "idf1": 0.441},
+    "mot15_adl_rundle6_part": {"mota": -0.217, "idf1": 0.330},
 }
 # The protocol "no initial boxes", cornertrackdetect starting the tracks
 # (cornertrack-eval --detect), set the same way on 2026-12-15 with the split

@@ -745,7 +745,7 @@ GST_START_TEST (test_property_ranges)
   GObjectClass *k = G_OBJECT_GET_CLASS (e);
   static const gchar *required[] = { "probation", "detection-iou",
     "detection-gain", "reid-timeout", "auto-init", "model-update",
-    "colour-model"
+    "colour-model", "perspective"
   };
   for (guint i = 0; i < G_N_ELEMENTS (required); i++)
     fail_unless (g_object_class_find_property (k, required[i]) != NULL,
@@ -797,8 +797,7 @@ GST_START_TEST (test_property_ranges)
     gint last, def;
   } enums[] = {
     {"auto-init", "motion", CT_AUTO_INIT_MOTION, CT_AUTO_INIT_OFF},
-    {"colour-model", "both", CT_COLOUR_MODEL_BOTH,
-        CT_COLOUR_MODEL_BACKGROUND},
+    {"colour-model", "both", CT_COLOUR_MODEL_BOTH, CT_COLOUR_MODEL_BOTH},
   };
   fail_unless_equals_int (def.auto_init, enums[0].def);
   fail_unless_equals_int (def.colour_model, enums[1].def);
@@ -819,6 +818,14 @@ GST_START_TEST (test_property_ranges)
     g_object_get (e, enums[i].name, &mode, NULL);
     fail_unless_equals_int (mode, enums[i].last);
   }
+  /* A boolean defaults as the library does, and is set by its word. */
+  GParamSpec *ps = g_object_class_find_property (k, "perspective");
+  fail_unless_equals_int (G_PARAM_SPEC_BOOLEAN (ps)->default_value,
+      def.perspective);
+  gboolean on;
+  gst_util_set_object_arg (G_OBJECT (e), "perspective", "false");
+  g_object_get (e, "perspective", &on, NULL);
+  fail_if (on);
   gst_object_unref (e);
 }
 

@@ -601,12 +601,13 @@ START_TEST (test_held_box_shifts_on_a_second_pull)
 }
 END_TEST
 
-START_TEST (test_both_models_agree_on_a_shift)
+START_TEST (test_both_models_gate_a_shift)
 {
   /* colour_model both: with corners followed, a second pull towards the
-   * square is not taken while the surround model's search pulls elsewhere
-   * (a model of the background right of the square), and is taken once it
-   * pulls the same way (a model of the square). */
+   * square is not taken where the surround model matches the square worse
+   * than the box where it stands (a model of the background right of the
+   * square), and is taken where it matches it no worse (a model of the
+   * square). */
   static search_fixture f;
   search_fixture_init (&f, 1);
   static float surround[CT_HIST_BINS], scratch[CT_HIST_BINS];
@@ -615,15 +616,15 @@ START_TEST (test_both_models_agree_on_a_shift)
   ct_target tg = { .box = off, .model = f.model, .surround = surround,
     .est = &est, .particles = &particle };
   const ct_box *models[2] = { &elsewhere, &square_box };
-  for (int agree = 0; agree < 2; agree++) {
-    ct_box_model (&f.map, *models[agree], 8.0f, CT_COLOUR_MODEL_SURROUND,
+  for (int allows = 0; allows < 2; allows++) {
+    ct_box_model (&f.map, *models[allows], 8.0f, CT_COLOUR_MODEL_SURROUND,
         surround, scratch);
     tg.box = off;
     tg.proposed.x = -5.0f;
     tg.proposed.y = 0.0f;
     ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
     ck_assert_float_lt (tg.proposed.x, -4.0f);
-    if (agree)
+    if (allows)
       ck_assert_float_eq_tol (tg.box.x, square_box.x, 1.0f);
     else
       ck_assert_float_eq (tg.box.x, off.x);
@@ -1118,6 +1119,59 @@ START_TEST (test_frame_validate)
 }
 END_TEST
 
+START_TEST (test_ground_plane)
+{
+  /* Three first boxes on the line h = y / 3 give it; a box that meets the
+   * frame's edge is left out; heights that do not grow downwards beyond
+   * chance give no line. */
+  ct_ground g;
+  ct_ground_reset (&g);
+  double a, b;
+  ct_box first[3] = { { 52, 50, 16, 20 }, { 144, 100, 32, 40 },
+    { 236, 150, 48, 60 } };
+  ct_ground_add (&g, first[0], 320, 240);
+  ct_ground_add (&g, first[1], 320, 240);
+  ct_ground_add (&g, (ct_box) { 0, 150, 48, 60 }, 320, 240);
+  ck_assert (!ct_ground_fit (&g, &a, &b));
+  ct_ground_add (&g, first[2], 320, 240);
+  ck_assert (ct_ground_fit (&g, &a, &b));
+  ck_assert_double_eq_tol (a, 1.0 / 3.0, 1e-9);
+  ck_assert_double_eq_tol (b, 0.0, 1e-6);
+  /* The first object, now centred on row 90, is half as tall again as at
+   * row 60, about its centre and in its own aspect. */
+  ct_box moved = { 50, 80, 20, 20 };
+  ct_box sized = ct_ground_box (&g, moved, first[0]);
+  ck_assert_float_eq_tol (sized.h, 30.0f, 1e-3f);
+  ck_assert_float_eq_tol (sized.w, 30.0f, 1e-3f);
+  ck_assert_float_eq_tol (sized.x + sized.w / 2, 60.0f, 1e-3f);
+  ck_assert_float_eq_tol (sized.y + sized.h / 2, 90.0f, 1e-3f);
+  /* Above the horizon the box stays as it is. */
+  ct_box above = { 50, -40, 20, 20 };
+  ct_box kept = ct_ground_box (&g, above, first[0]);
+  ck_assert_float_eq (kept.h, above.h);
+  /* Eye level: heights 60, 20 and 50 at rows 110, 120 and 130. */
+  ct_ground_reset (&g);
+  ct_ground_add (&g, (ct_box) { 10, 80, 20, 60 }, 320, 240);
+  ct_ground_add (&g, (ct_box) { 50, 110, 10, 20 }, 320, 240);
+  ct_ground_add (&g, (ct_box) { 90, 105, 20, 50 }, 320, 240);
+  ck_assert (!ct_ground_fit (&g, &a, &b));
+  kept = ct_ground_box (&g, moved, first[0]);
+  ck_assert_float_eq (kept.h, moved.h);
+  /* A slope that the t test takes at 5% with 5 boxes (t = 3.96 against
+   * 2.353) and refuses with the first 3 (t = 0.58 against 6.314). */
+  ct_ground_reset (&g);
+  static const float rows[5] = { 100, 110, 120, 130, 140 };
+  static const float heights[5] = { 40, 44, 42, 50, 52 };
+  for (int i = 0; i < 5; i++) {
+    ct_ground_add (&g, (ct_box) { 100, rows[i] - heights[i] / 2, 20,
+            heights[i] }, 320, 240);
+    if (i == 2)
+      ck_assert (!ct_ground_fit (&g, &a, &b));
+  }
+  ck_assert (ct_ground_fit (&g, &a, &b));
+}
+END_TEST
+
 static Suite *
 math_suite (void)
 {
@@ -1146,7 +1200,7 @@ math_suite (void)
   tcase_add_test (ms, test_mean_shift_converges);
   tcase_add_test (ms, test_search_from_last_box);
   tcase_add_test (ms, test_held_box_shifts_on_a_second_pull);
-  tcase_add_test (ms, test_both_models_agree_on_a_shift);
+  tcase_add_test (ms, test_both_models_gate_a_shift);
   tcase_add_test (ms, test_model_update);
   suite_add_tcase (s, ms);
   TCase *init = tcase_create ("init");
@@ -1159,6 +1213,7 @@ math_suite (void)
   tcase_add_test (est, test_normalise);
   tcase_add_test (est, test_estimates);
   tcase_add_test (est, test_systematic_resample);
+  tcase_add_test (est, test_ground_plane);
   suite_add_tcase (s, est);
   TCase *prop = tcase_create ("proposal");
   tcase_add_test (prop, test_proposal_branches);

@@ -416,6 +416,60 @@ START_TEST (test_colour_search_without_features)
 }
 END_TEST
 
+/* The published box of the first of three objects whose heights grow
+ * downwards (h = y / 3), the first walking down while its size stays. */
+static ct_box
+walked_down (int perspective)
+{
+  ct_params p;
+  ct_params_init (&p);
+  p.max_targets = 4;
+  p.perspective = perspective;
+  ct_rng r;
+  ct_rng_seed (&r, 1);
+  ct_tracker *t;
+  ck_assert_int_eq (ct_tracker_new (&p, &r, &t, NULL), CT_OK);
+  scene_object o[3] = {
+    { 60, 60, 0.0f, 2.0f, 16, 20, 1.0f, 0.0f, 11 },
+    { 160, 120, 0.0f, 0.0f, 32, 40, 1.0f, 0.0f, 12 },
+    { 260, 180, 0.0f, 0.0f, 48, 60, 1.0f, 0.0f, 13 },
+  };
+  scene *s = scene_of (320, 240, 4, o, 3);
+  for (int i = 0; i < 3; i++) {
+    ct_box b = scene_truth (s, i, 0);
+    ck_assert_int_eq (ct_tracker_add_target (t, &b, 0, NULL, NULL), CT_OK);
+  }
+  for (int f = 0; f <= 15; f++) {
+    scene_render (s, f);
+    ct_frame fr = scene_frame (s);
+    ct_gray_view g = scene_gray (s);
+    ck_assert_int_eq (ct_tracker_process (t, &fr, &g, NULL), CT_OK);
+  }
+  int n;
+  const ct_track *tr = ct_tracker_get_tracks (t, &n);
+  ck_assert_int_eq (n, 3);
+  ct_box b = tr[0].box;
+  ct_tracker_free (t);
+  scene_free (s);
+  return b;
+}
+
+START_TEST (test_perspective_sizes_published_boxes)
+{
+  /* The tracker's box keeps about the first size (20 px); the published
+   * one takes the ground plane's height at its centre, in its aspect, and
+   * the tracks are otherwise the same. */
+  ct_box own = walked_down (0), sized = walked_down (1);
+  float own_cy = own.y + own.h / 2, sized_cy = sized.y + sized.h / 2;
+  ck_assert_float_gt (own_cy, 80.0f);
+  ck_assert_float_eq_tol (own.h, 20.0f, 2.0f);
+  ck_assert_float_eq_tol (sized.h, sized_cy / 3.0f, 0.01f);
+  ck_assert_float_eq_tol (sized.w / sized.h, own.w / own.h, 1e-4f);
+  ck_assert_float_eq_tol (sized.x + sized.w / 2, own.x + own.w / 2, 1e-3f);
+  ck_assert_float_eq_tol (sized_cy, own_cy, 1e-3f);
+}
+END_TEST
+
 static Suite *
 tracker_suite (void)
 {
@@ -435,6 +489,7 @@ tracker_suite (void)
   tcase_add_test (api, test_yuv_matches_rgb);
   tcase_add_test (api, test_duplicates);
   tcase_add_test (api, test_colour_search_without_features);
+  tcase_add_test (api, test_perspective_sizes_published_boxes);
   suite_add_tcase (s, api);
   return s;
 }

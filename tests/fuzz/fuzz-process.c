@@ -55,7 +55,7 @@ LLVMFuzzerTestOneInput (const uint8_t *data, size_t size)
   p.n_particles = 1 + (int) (take (&r, 1) % 40);
   p.n_corners = 1 + (int) (take (&r, 1) % 12);
   p.colour_search = (ct_colour_search) (take (&r, 1) % 3);
-  p.colour_model = (ct_colour_model) (take (&r, 1) % 2);
+  p.colour_model = (ct_colour_model) (take (&r, 1) % 3);
   p.max_targets = 8;
   p.klt.max_features = 60;
   ct_rng rng;

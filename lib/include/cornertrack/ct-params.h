@@ -46,10 +46,10 @@ typedef enum {
                                * of it lies in the box rather than its ring:
                                * Possegger et al.'s object-surround model
                                * (2015) */
-  CT_COLOUR_MODEL_BOTH        /* the background model's, and a shift
-                               * against followed corners (CT_SEARCH_HELD)
-                               * also proposed by the surround model's
-                               * search */
+  CT_COLOUR_MODEL_BOTH        /* the background model's search, and a
+                               * shift against followed corners
+                               * (CT_SEARCH_HELD) only where the surround
+                               * model matches no worse */
 } ct_colour_model;
 
 /* How targets start without a detector (ct_params.auto_init). */
@@ -150,11 +150,12 @@ typedef struct {
    * holds more background corners than his own. Default ALWAYS. */
   ct_colour_search colour_search;
   /* How the search's model weighs down the colours of a ring around the
-   * first box. BACKGROUND (the default) keeps a box off background seen
-   * inside the first box; SURROUND keeps the colours a target shares with
-   * its surroundings, and holds it better among look-alikes. Neither wins
-   * on every sequence of docs/evaluation.md (docs/parameters.md, "The
-   * search's model from the object-surround posterior"). */
+   * first box. BACKGROUND keeps a box off background seen inside the first
+   * box; SURROUND keeps the colours a target shares with its surroundings,
+   * and holds it better among look-alikes; neither wins on every sequence
+   * of docs/evaluation.md. BOTH (the default) searches with the background
+   * model and, while KLT follows the target, refuses a shift the surround
+   * model matches worse (docs/parameters.md, "Both models"). */
   ct_colour_model colour_model;
   /* A target whose corners are lost (lost_fraction) stays tracking while the
    * colour search matches its box at least this well (Bhattacharyya
@@ -175,6 +176,16 @@ typedef struct {
    * measure drifts upwards (docs/parameters.md), so the default damps it.
    * [0, 1]; 0.25. */
   double scale_gain;
+  /* Not in the paper. 1, the default: with three first boxes or more whose
+   * height grows downwards in the image beyond chance (a still camera
+   * looking down on a ground plane, as in surveillance; a one-sided t test
+   * at 5% on the line of height against centre row), a published box not
+   * sized by a detection takes the height the line gives at its centre,
+   * in the proportion of its own first box, its aspect kept. Walkers that
+   * shrink as they walk away keep matching their boxes. The tracker's own
+   * box is unchanged. 0: published boxes are the tracker's. Single targets
+   * are never changed (docs/parameters.md, "The ground plane"). */
+  int perspective;
   /* Two tracks whose boxes overlap by more than this IoU are not both
    * seen: one has converged on the other's object, or stands behind it.
    * The one whose colour matches its own model less is lost while they

@@ -58,7 +58,9 @@ typedef struct {
 
 typedef struct {
   uint32_t id;
-  ct_box box;               /* not clipped to the frame */
+  ct_box box;               /* not clipped to the frame; sized by the
+                             * ground plane where ct_params.perspective
+                             * finds one */
   int n_corners;
   const ct_corner *corners; /* n_corners, owned by the tracker */
   float confidence;         /* [0, 1]: followed corners times colour match */
