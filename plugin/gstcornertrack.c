@@ -1082,7 +1082,8 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * a published box that no detection sizes takes the height that line
    * gives at its centre, in the proportion of its own first box, and keeps
    * its aspect: a walker who walks away keeps matching his box. Only the
-   * published boxes change; off, they are the tracker's own.
+   * published boxes change; off, they are the tracker's own. A camera that
+   * tilts moves the horizon the line was fitted to: turn it off there.
    */
   g_object_class_install_property (gobject_class, PROP_PERSPECTIVE,
       g_param_spec_boolean ("perspective", "Perspective",
