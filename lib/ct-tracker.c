@@ -348,7 +348,8 @@ publish (ct_tracker *t)
      * first box's size but for its corners' damped scale, and the ground
      * plane, where there is one, knows the size better. Only the
      * published box: a box sized so inside the tracker held its walkers
-     * worse (docs/parameters.md, "The ground plane"). */
+     * worse (docs/parameters.md, "Both models by default, and the ground
+     * plane"). */
     ct_box box = t->p.perspective && tg->hits == 0
         ? ct_ground_box (&t->ground, tg->box, tg->first) : tg->box;
     ct_track tr = { tg->id, box, t->p.n_corners, tg->published,

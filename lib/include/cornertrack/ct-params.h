@@ -155,7 +155,8 @@ typedef struct {
    * and holds it better among look-alikes; neither wins on every sequence
    * of docs/evaluation.md. BOTH (the default) searches with the background
    * model and, while KLT follows the target, refuses a shift the surround
-   * model matches worse (docs/parameters.md, "Both models"). */
+   * model matches worse (docs/parameters.md, "Both models by default, and
+   * the ground plane"). */
   ct_colour_model colour_model;
   /* A target whose corners are lost (lost_fraction) stays tracking while the
    * colour search matches its box at least this well (Bhattacharyya
@@ -184,7 +185,8 @@ typedef struct {
    * in the proportion of its own first box, its aspect kept. Walkers that
    * shrink as they walk away keep matching their boxes. The tracker's own
    * box is unchanged. 0: published boxes are the tracker's. Single targets
-   * are never changed (docs/parameters.md, "The ground plane"). */
+   * are never changed (docs/parameters.md, "Both models by default, and
+   * the ground plane"). */
   int perspective;
   /* Two tracks whose boxes overlap by more than this IoU are not both
    * seen: one has converged on the other's object, or stands behind it.
