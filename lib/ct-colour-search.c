@@ -41,6 +41,17 @@ surround_allows (const ct_target *tg, const ct_observation *obs,
       >= here;
 }
 
+/* Whether another target's box reaches b's ring of margin px. */
+static bool
+beside_another (const ct_step_ctx *ctx, ct_box b, float margin)
+{
+  ct_box ring = ct_box_grow (b, margin);
+  for (int k = 0; k < ctx->n_occluders; k++)
+    if (ct_box_iou (ring, ctx->occluders[k]) > 0.0f)
+      return true;
+  return false;
+}
+
 void
 ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed)
@@ -86,9 +97,15 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * the search's gains are noise, each shift carries the corners off their
    * features, and KLT keeps them there. A box the corners let drift off its
    * target is pulled back the same way frame after frame. */
-  if (followed >= CT_SEARCH_HELD
-      && (before.x * dx + before.y * dy <= 0.0f
-          || !surround_allows (tg, obs, ctx, b, dx, dy)))
+  bool held = followed >= CT_SEARCH_HELD;
+  if (held && before.x * dx + before.y * dy <= 0.0f)
+    return;
+  /* Whatever holds the box, the likeliest look-alike beside another
+   * target is that target: there too the surround model must allow the
+   * shift. A box alone, that only its colour moves (a bag, a ball whose
+   * corners blur), is moved by the background model's search alone. */
+  if ((held || beside_another (ctx, b, (float) p->region_margin))
+      && !surround_allows (tg, obs, ctx, b, dx, dy))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'
    * measured motion: fed back, each correction was taken for motion and the

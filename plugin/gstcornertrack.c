@@ -895,8 +895,9 @@ gst_corner_track_colour_model_get_type (void)
           "Each colour weighted by the posterior that it lies in the box "
           "rather than its ring (Possegger et al.)", "surround"},
     {CT_COLOUR_MODEL_BOTH,
-          "The background model, a shift against followed corners only "
-          "where the surround model matches no worse", "both"},
+          "The background model, a shift against followed corners or "
+          "beside another target only where the surround model matches no "
+          "worse", "both"},
     {0, NULL, NULL}
   };
   return enum_type (&type, "GstCornerTrackColourModel", values);
@@ -1032,8 +1033,9 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * by another in the same clothes, a deer in its herd) while losing some
    * targets set against their own background. `both` (the default)
    * searches with the background model, and while KLT follows two corners
-   * or more refuses a shift that the surround model matches worse than
-   * where the box stands: most of surround's gains, few of its losses.
+   * or more, or another target's box reaches the box's ring, refuses a
+   * shift that the surround model matches worse than where the box
+   * stands: most of surround's gains, few of its losses.
    * docs/parameters.md measures each on every sequence.
    */
   g_object_class_install_property (gobject_class, PROP_COLOUR_MODEL,

@@ -47,7 +47,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # the mean less twice the 0.044 its eight seeds' spread gives a mean of
 # three), ADL-Rundle-6's MOTA to -0.106, -0.109, -0.134 and IDF1 to 0.380,
 # 0.397, 0.362 (-0.217 and 0.330), PETS's MOTA to 0.293, 0.296, 0.322
-# (0.204).
+# (0.204). Then the surround model came to refuse shifts beside another
+# target too: ADL-Rundle-6's MOTA -0.063, 0.062, -0.063 and IDF1 0.394,
+# 0.464, 0.402 (-0.121 and 0.370), PETS's MOTA 0.388, 0.295, 0.281 (0.221).
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
     "otb_deer": 0.546, "otb_freeman1": 0.173, "otb_motorrolling": 0.094,
@@ -55,8 +57,8 @@ MIN_SUCCESS_AUC = {
     "vot_bag": 0.448,
 }
 MIN_MOT = {
-    "pets09_s2l1": {"mota": 0.204, "idf1": 0.441},
-    "mot15_adl_rundle6_part": {"mota": -0.217, "idf1": 0.330},
+    "pets09_s2l1": {"mota": 0.221, "idf1": 0.441},
+    "mot15_adl_rundle6_part": {"mota": -0.121, "idf1": 0.370},
 }
 # The protocol "no initial boxes", cornertrackdetect starting the tracks
 # (cornertrack-eval --detect), set the same way on 2026-12-15 with the split

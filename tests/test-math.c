@@ -629,6 +629,22 @@ START_TEST (test_both_models_gate_a_shift)
     else
       ck_assert_float_eq (tg.box.x, off.x);
   }
+  /* With no corner followed, the background model's search alone moves a
+   * box that stands alone, and the surround model's refusal holds one
+   * that another target's box stands beside. */
+  ct_box_model (&f.map, elsewhere, 8.0f, CT_COLOUR_MODEL_SURROUND, surround,
+      scratch);
+  ct_box other = { 2, 2, 12, 12 };
+  for (int beside = 0; beside < 2; beside++) {
+    f.ctx.occluders = &other;
+    f.ctx.n_occluders = beside;
+    tg.box = off;
+    ct_target_search_box (&tg, &f.obs, &f.ctx, off, 0);
+    if (beside)
+      ck_assert_float_eq (tg.box.x, off.x);
+    else
+      ck_assert_float_eq_tol (tg.box.x, square_box.x, 1.0f);
+  }
 }
 END_TEST
 

@@ -48,8 +48,9 @@ typedef enum {
                                * (2015) */
   CT_COLOUR_MODEL_BOTH        /* the background model's search, and a
                                * shift against followed corners
-                               * (CT_SEARCH_HELD) only where the surround
-                               * model matches no worse */
+                               * (CT_SEARCH_HELD), or beside another
+                               * target, only where the surround model
+                               * matches no worse */
 } ct_colour_model;
 
 /* How targets start without a detector (ct_params.auto_init). */
@@ -154,9 +155,9 @@ typedef struct {
    * box; SURROUND keeps the colours a target shares with its surroundings,
    * and holds it better among look-alikes; neither wins on every sequence
    * of docs/evaluation.md. BOTH (the default) searches with the background
-   * model and, while KLT follows the target, refuses a shift the surround
-   * model matches worse (docs/parameters.md, "Both models by default, and
-   * the ground plane"). */
+   * model and, while KLT follows the target or another target's box
+   * reaches its ring, refuses a shift the surround model matches worse
+   * (docs/parameters.md, "Both models by default, and the ground plane"). */
   ct_colour_model colour_model;
   /* A target whose corners are lost (lost_fraction) stays tracking while the
    * colour search matches its box at least this well (Bhattacharyya
