@@ -454,7 +454,8 @@ typedef struct {
                       * the square roots of its bins (ct_hist_sqrt) */
   float *model;      /* 512: the whole box's colour, for the box search */
   float *surround;   /* 512, colour_model both: the object-surround model
-                      * that a shift against followed corners needs too */
+                      * that must allow a shift against followed corners
+                      * or beside another target */
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
   ct_pt proposed;    /* the shift the box search proposed last frame, (0, 0)
                       * where it proposed none */
@@ -655,16 +656,19 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
 /* With this many corners followed by KLT, the corners hold the box:
  * colour_search `lost` does not search, and `always` takes a shift only
  * where the frame before's search proposed one the same way (and, with
- * colour_model both, the surround model's search too). */
+ * colour_model both, the surround model matches the shifted box no
+ * worse). */
 #define CT_SEARCH_HELD 2
 
 /* Mean shift of tg's box towards tg->model, when ct_params.colour_search
  * asks for it given followed corners, from the box and, on a poor match,
  * also from last (the box of the frame before); on a better match the box,
  * the corners and their particles move together, unless the corners hold
- * the box (CT_SEARCH_HELD) and the search of the frame before, or with
- * tg->surround that model's search, did not propose a shift the same way.
- * Sets tg->box_rho and tg->proposed. */
+ * the box (CT_SEARCH_HELD) and the search of the frame before did not
+ * propose a shift the same way, or, with tg->surround, the corners hold
+ * the box or another target's box (ctx->occluders) reaches its ring and
+ * the surround model matches the shifted box worse. Sets tg->box_rho and
+ * tg->proposed. */
 void ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed);
 
