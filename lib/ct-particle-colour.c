@@ -1,18 +1,11 @@
 /* Eq. 9 for every particle of a target at once: each corner's patch is read
- * once for each cell (a square half a pixel a side) its particles land in,
+ * once for each cell (CT_CELLS_PER_PX) its particles land in,
  * not once for each particle. A corner's particles crowd a few pixels, and
  * eq. 3 over a patch is most of a particle's cost. */
 #include "ct-private.h"
 
 #include <math.h>
 #include <stdlib.h>
-
-/* Cells a pixel holds on each axis: a patch's centre moves by a quarter
- * pixel at most on each. Whole pixels cost the filters a fifth less than
- * halves, but PETS S2L1 0.02 of MOTA and of IDF1 over 24 seeds, where
- * halves cost nothing measurable (docs/evaluation.md, "Eq. 9 once a
- * cell"). */
-#define CELLS_PER_PX 2
 
 /* Past this (in cells), a patch lies wholly outside any frame the tracker
  * takes, and every such centre (a NaN's too) shares one cell that weighs
@@ -22,7 +15,7 @@
 static int
 cell_coordinate (float v)
 {
-  float r = floorf (v * CELLS_PER_PX + 0.5f);
+  float r = floorf (v * CT_CELLS_PER_PX + 0.5f);
   return r > -CELL_FAR && r < CELL_FAR ? (int) r : (int) -CELL_FAR;
 }
 
@@ -76,8 +69,8 @@ cell_at (ct_colour_cells *c, int x, int y, int *n_cells)
       c->keys[s] = key;
       c->cell_of_slot[s] = k;
       c->slots[k] = s;
-      c->centres[k].x = (float) x / CELLS_PER_PX;
-      c->centres[k].y = (float) y / CELLS_PER_PX;
+      c->centres[k].x = (float) x / CT_CELLS_PER_PX;
+      c->centres[k].y = (float) y / CT_CELLS_PER_PX;
       return k;
     }
     s = (s + 1) & (uint32_t) c->mask;

@@ -201,13 +201,20 @@ void ct_patch_coefficients (const ct_binmap *map, const ct_pt *centres,
 
 /* ---- eq. 9 for all of a target's particles (ct-particle-colour.c) ---- */
 
+/* Cells a pixel holds on each axis, where eq. 9 centres a corner's patch
+ * for every particle that lands in the cell: whole pixels, a patch's
+ * centre moved by half a pixel at most on each axis. Halves cost the
+ * filters 13% more instructions for no accuracy the whole set measures
+ * (docs/evaluation.md, "Eq. 9 once a cell of a whole pixel"). */
+#define CT_CELLS_PER_PX 1
+
 /* What ct_particles_colour reads and writes, for up to the n_particles and
  * n_corners it was allocated for; the table is kept empty between uses. */
 typedef struct {
   bool *visible;      /* in: particle m's corner i at m * n + i */
   double *colour;     /* out: each particle's eq. 9 */
   int *n_visible;     /* out: each particle's visible corners */
-  /* A corner's distinct cells (squares half a pixel a side): an
+  /* A corner's distinct cells (CT_CELLS_PER_PX to a pixel's side): an
    * open-addressing table from a cell's coordinates to its index, each
    * cell's centre, slot and coefficient, and each particle's cell. */
   int mask;
@@ -229,8 +236,8 @@ void ct_colour_cells_release (ct_colour_cells *c);
 /* Eq. 9 for each of np particles of n corners (particle m's corner i at
  * particles[m * n + i]) over its corners c->visible marks, into c->colour
  * and c->n_visible, as ct_colour_likelihood computes one particle's, but
- * with each corner's patch centred on the nearest half pixel: the patch of
- * a cell is read once, however many particles land in it. */
+ * with each corner's patch centred on its cell (CT_CELLS_PER_PX): the
+ * patch of a cell is read once, however many particles land in it. */
 void ct_particles_colour (const ct_binmap *map, const ct_pt *particles,
     int np, int n, float h, const float *sqrt_refs, ct_colour_cells *c,
     ct_hist_scratch *scratch);

@@ -4,7 +4,7 @@
  * shift, the histogram where it ends) and one model update (the box and its
  * ring). And eq. 3's patch coefficient per patch radius (6 is the default),
  * which every particle's corner pays, timed as the filter calls it: a
- * corner's 144 half-pixel cells in one call. The figures behind
+ * corner's 144 cells in one call. The figures behind
  * docs/evaluation.md's "box search" and "eq. 3" sections.
  * Usage: bench-search [calls]   (default 4000 per size and round) */
 #include <stdio.h>
@@ -86,8 +86,8 @@ main (int argc, char **argv)
   static ct_pt centres[CELLS];
   static double coef[CELLS];
   for (int i = 0; i < CELLS; i++) {
-    centres[i].x = 600.0f + (float) (i % 12) * 0.5f;
-    centres[i].y = 200.0f + (float) (i / 12) * 0.5f;
+    centres[i].x = 600.0f + (float) (i % 12) / CT_CELLS_PER_PX;
+    centres[i].y = 200.0f + (float) (i / 12) / CT_CELLS_PER_PX;
   }
   printf ("\n| patch radius | eq. 3 coefficient, us |\n|---|---|\n");
   const float radii[] = { 3, 6, 12, 24 };

@@ -236,7 +236,7 @@ START_TEST (test_particles_colour_by_cell)
 {
   /* ct_particles_colour reads a corner's patch once a cell: each particle's
    * eq. 9 must be the bits ct_colour_likelihood gives at its corners moved
-   * to their nearest half pixels, for particles that share cells, particles
+   * to their cells' centres, for particles that share cells, particles
    * at and past the edge, hidden corners, and a second call on other
    * particles (the table must be left empty). */
   enum { W = 48, H = 40, N = 5, NP = 60 };
@@ -271,8 +271,10 @@ START_TEST (test_particles_colour_by_cell)
     for (int p = 0; p < NP; p++) {
       ct_pt at[N];
       for (int i = 0; i < N; i++) {
-        at[i].x = floorf (particles[p * N + i].x * 2 + 0.5f) / 2;
-        at[i].y = floorf (particles[p * N + i].y * 2 + 0.5f) / 2;
+        at[i].x = floorf (particles[p * N + i].x * CT_CELLS_PER_PX + 0.5f)
+            / CT_CELLS_PER_PX;
+        at[i].y = floorf (particles[p * N + i].y * CT_CELLS_PER_PX + 0.5f)
+            / CT_CELLS_PER_PX;
       }
       int nv;
       double want = ct_colour_likelihood (&m, at, cells.visible + p * N, N,
