@@ -207,25 +207,39 @@ accumulate_group (const ct_binmap *map, const patch_square *q, int count,
   const uint16_t *pc = sup[count - 1]->place;
   float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f, tc = 0.0f;
   float ka[CT_PATCH_SIDE_MAX], kb[CT_PATCH_SIDE_MAX], kc[CT_PATCH_SIDE_MAX];
+  /* Patches whose centres lie on one grid (eq. 9's cells) have the same
+   * column offsets, and on rows of the same offset the same weights: those
+   * are computed once. */
+  size_t row_bytes = (size_t) side * sizeof (float);
+  bool cols_b = memcmp (q[1].dx2, q[0].dx2, row_bytes) == 0;
+  bool cols_c = memcmp (q[count - 1].dx2, q[0].dx2, row_bytes) == 0;
   for (int r = 0; r < side; r++) {
     float dya2, dyb2, dyc2;
     const uint16_t *ra = row_of (map, &q[0], r, &dya2);
     const uint16_t *rb = row_of (map, &q[1], r, &dyb2);
     int lo = s[0].span_lo[r], hi = s[0].span_hi[r];
     row_weights (&q[0], dya2, lo, hi, inv_h2, ka);
-    row_weights (&q[1], dyb2, lo, hi, inv_h2, kb);
+    const float *wb = kb;
+    if (cols_b && dyb2 == dya2)
+      wb = ka;
+    else
+      row_weights (&q[1], dyb2, lo, hi, inv_h2, kb);
     if (count == 3) {
       const uint16_t *rc = row_of (map, &q[2], r, &dyc2);
-      row_weights (&q[2], dyc2, lo, hi, inv_h2, kc);
+      const float *wc = kc;
+      if (cols_c && dyc2 == dya2)
+        wc = ka;
+      else
+        row_weights (&q[2], dyc2, lo, hi, inv_h2, kc);
       for (int j = lo; j <= hi; j++) {
         add_pixel (ra, ka, j, pa, s[0].sums, &ta);
-        add_pixel (rb, kb, j, pb, s[1].sums, &tb);
-        add_pixel (rc, kc, j, pc, s[2].sums, &tc);
+        add_pixel (rb, wb, j, pb, s[1].sums, &tb);
+        add_pixel (rc, wc, j, pc, s[2].sums, &tc);
       }
     } else {
       for (int j = lo; j <= hi; j++) {
         add_pixel (ra, ka, j, pa, s[0].sums, &ta);
-        add_pixel (rb, kb, j, pb, s[1].sums, &tb);
+        add_pixel (rb, wb, j, pb, s[1].sums, &tb);
       }
     }
   }
