@@ -21,9 +21,7 @@ ct_ground_add (ct_ground *g, ct_box first, int width, int height)
 {
   /* A box that meets the frame's edge holds part of its object: its height
    * is not the object's. */
-  if (!(first.x >= 1.0f && first.y >= 1.0f
-          && first.x + first.w <= width - 1.0f
-          && first.y + first.h <= height - 1.0f))
+  if (!ct_box_inside (ct_box_grow (first, 1.0f), width, height))
     return;
   double y = first.y + first.h / 2.0, h = first.h;
   g->n += 1.0;
@@ -32,6 +30,9 @@ ct_ground_add (ct_ground *g, ct_box first, int width, int height)
   g->syy += y * y;
   g->syh += y * h;
   g->shh += h * h;
+  /* Fitted here, where the sums change (once a target), not for every
+   * published box. */
+  g->plane = ct_ground_fit (g, &g->slope, &g->intercept);
 }
 
 /* Student's t at the one-sided 5% level, dof degrees of freedom: the table
@@ -76,9 +77,9 @@ ct_ground_fit (const ct_ground *g, double *slope, double *intercept)
 ct_box
 ct_ground_box (const ct_ground *g, ct_box box, ct_box first)
 {
-  double a, b;
-  if (!ct_ground_fit (g, &a, &b))
+  if (!g->plane)
     return box;
+  double a = g->slope, b = g->intercept;
   ct_pt c = ct_box_centre (box);
   double at_first = a * (first.y + first.h / 2.0) + b, here = a * c.y + b;
   /* Above the horizon the line says nothing. */
