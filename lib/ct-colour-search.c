@@ -20,25 +20,26 @@ shift_target (ct_target *tg, const ct_params *p, float dx, float dy)
   }
 }
 
-/* colour_model both: whether the object-surround model matches b moved by
- * (dx, dy) no worse than b itself. The background model keeps the box off
- * background seen inside it, the surround model off a look-alike that
- * lacks the target's rarer colours; a shift the one wants and the other
- * does not refuse is rarely either mistake (docs/parameters.md, "Both
- * models"). True without that model. */
+/* colour_model both: whether the object-surround model matches s no worse
+ * than b, from their normalised histograms (hist_s NULL: s is read again).
+ * The background model keeps the box off background seen inside it, the
+ * surround model off a look-alike that lacks the target's rarer colours; a
+ * shift the one wants and the other does not refuse is rarely either
+ * mistake (docs/parameters.md, "Both models"). True without that model. */
 static bool
 surround_allows (const ct_target *tg, const ct_observation *obs,
-    ct_step_ctx *ctx, ct_box b, float dx, float dy)
+    ct_step_ctx *ctx, const float *hist_b, ct_box s, const float *hist_s)
 {
   if (tg->surround == NULL)
     return true;
-  ct_box s = { b.x + dx, b.y + dy, b.w, b.h };
-  ct_binmap_fill_box (obs->map, obs->frame, b);
-  double here = ct_box_similarity (obs->map, b, tg->surround,
-      ctx->box_scratch);
-  ct_binmap_fill_box (obs->map, obs->frame, s);
-  return ct_box_similarity (obs->map, s, tg->surround, ctx->box_scratch)
-      >= here;
+  double there;
+  if (hist_s != NULL) {
+    there = ct_bhattacharyya (hist_s, tg->surround);
+  } else {
+    ct_binmap_fill_box (obs->map, obs->frame, s);
+    there = ct_box_similarity (obs->map, s, tg->surround, ctx->box_scratch);
+  }
+  return there >= ct_bhattacharyya (hist_b, tg->surround);
 }
 
 /* Whether another target's box reaches b's ring of margin px. */
@@ -70,8 +71,12 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
     return;
   float reach = fmaxf (b.w, b.h);
   double rho0, rho;
+  /* The box's histogram, and the result's in box_scratch, are kept for the
+   * surround model's verdict below: the search has read both. */
+  float *hist_b = ctx->box_scratch + CT_HIST_BINS;
+  const float *hist_s = ctx->box_scratch;
   ct_box s = ct_mean_shift (obs->map, obs->frame, b, tg->model,
-      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho0, &rho);
+      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho0, &rho, hist_b);
   tg->box_rho = rho0;
   /* A poor match where the box coasted, on a velocity its target may no
    * longer have (a bounce, a turn): mean shift's basin is about the box's
@@ -81,10 +86,13 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
       && (last.x != b.x || last.y != b.y)) {
     double rho_last0, rho_last;
     ct_box t = ct_mean_shift (obs->map, obs->frame, last, tg->model,
-        CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho_last0, &rho_last);
+        CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho_last0, &rho_last,
+        NULL);
     if (rho_last > rho) {
       s = t;
       rho = rho_last;
+    } else {
+      hist_s = NULL;
     }
   }
   if (!(rho > rho0 + CT_SEARCH_GAIN_MARGIN))
@@ -105,7 +113,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * shift. A box alone, that only its colour moves (a bag, a ball whose
    * corners blur), is moved by the background model's search alone. */
   if ((held || beside_another (ctx, b, (float) p->region_margin))
-      && !surround_allows (tg, obs, ctx, b, dx, dy))
+      && !surround_allows (tg, obs, ctx, hist_b, s, hist_s))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'
    * measured motion: fed back, each correction was taken for motion and the

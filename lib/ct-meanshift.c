@@ -251,19 +251,24 @@ shift_once (const ct_binmap *map, ct_box b, const float *model,
 ct_box
 ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
     const float *model, int max_iterations, float max_shift, float *scratch,
-    double *rho_start, double *rho)
+    double *rho_start, double *rho, float *start_hist)
 {
   ct_box b = start;
   if (max_iterations < 1) {
     ct_binmap_fill_box (map, frame, start);
     *rho_start = ct_box_similarity (map, start, model, scratch);
+    if (start_hist != NULL)
+      memcpy (start_hist, scratch, CT_HIST_BINS * sizeof *scratch);
   }
   for (int it = 0; it < max_iterations; it++) {
     ct_binmap_fill_box (map, frame, b);
     memset (scratch, 0, CT_HIST_BINS * sizeof *scratch);
     ct_hist_normalise (scratch, ct_box_histogram (map, b, scratch));
-    if (it == 0)
+    if (it == 0) {
       *rho_start = ct_bhattacharyya (scratch, model);
+      if (start_hist != NULL)
+        memcpy (start_hist, scratch, CT_HIST_BINS * sizeof *scratch);
+    }
     float nx, ny;
     if (!shift_once (map, b, model, scratch, &nx, &ny))
       break;

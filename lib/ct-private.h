@@ -278,11 +278,14 @@ double ct_box_similarity (const ct_binmap *map, ct_box b, const float *model,
 /* Mean shift of start's centre towards model, at most max_iterations steps
  * and max_shift px on each axis; the box keeps its size. *rho_start and
  * *rho: the coefficients at start (from the first step's histogram) and at
- * the result. Each box visited is filled from frame first, so that only
- * the blocks the search reaches are converted (ct_binmap_fill). */
+ * the result. On return scratch holds the result's normalised histogram,
+ * and start_hist, unless NULL, start's (512 floats each), for a caller
+ * that weighs the two against another model. Each box visited is filled
+ * from frame first, so that only the blocks the search reaches are
+ * converted (ct_binmap_fill). */
 ct_box ct_mean_shift (ct_binmap *map, const ct_frame *frame, ct_box start,
     const float *model, int max_iterations, float max_shift, float *scratch,
-    double *rho_start, double *rho);
+    double *rho_start, double *rho, float *start_hist);
 
 /* Mean-shift steps at most per frame; it stops earlier once a step moves the
  * box less than half a pixel. */

@@ -59,7 +59,8 @@ main (int argc, char **argv)
         c.x += (float) (i % 7) * 0.3f;
         c.y += (float) (i % 5) * 0.2f;
         double rho0, rho;
-        ct_mean_shift (&m, NULL, c, model, 1, 10.0f, scratch, &rho0, &rho);
+        ct_mean_shift (&m, NULL, c, model, 1, 10.0f, scratch, &rho0, &rho,
+            NULL);
       }
       double t1 = now_us ();
       for (int i = 0; i < calls; i++) {

@@ -492,9 +492,13 @@ START_TEST (test_mean_shift_converges)
       model, scratch);
   ct_box start = { 27, 18, 16, 16 };
   double rho0 = ct_box_similarity (&m, start, model, scratch), rho, first;
+  static float start_hist[CT_HIST_BINS];
   ct_box got = ct_mean_shift (&m, NULL, start, model, 20, 16.0f, scratch,
-      &first, &rho);
+      &first, &rho, start_hist);
   ck_assert_double_eq_tol (first, rho0, 1e-9);
+  /* The two histograms it leaves are the ones its coefficients came from. */
+  ck_assert (ct_bhattacharyya (start_hist, model) == first);
+  ck_assert (ct_bhattacharyya (scratch, model) == rho);
   ck_assert_float_eq_tol (got.x, truth.x, 1.0f);
   ck_assert_float_eq_tol (got.y, truth.y, 1.0f);
   ck_assert_float_eq (got.w, start.w);
@@ -502,7 +506,7 @@ START_TEST (test_mean_shift_converges)
   ck_assert_double_ge (rho, 0.95);
   /* A shorter leash stops it max_shift px from the start on each axis. */
   got = ct_mean_shift (&m, NULL, start, model, 20, 2.0f, scratch, &first,
-      &rho);
+      &rho, NULL);
   ck_assert_float_eq_tol (got.x, start.x - 2.0f, 1e-4f);
   ck_assert_float_eq_tol (got.y, start.y + 2.0f, 1e-4f);
 }
