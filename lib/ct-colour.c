@@ -84,14 +84,17 @@ ct_hist_sqrt (float *hist)
     hist[u] = sqrtf (hist[u]);
 }
 
-/* A patch's square as accumulate reads it, and the squared offsets of its
- * columns, +inf past its last one: the squares of a group read together
- * are all side pixels a side, and a pixel beyond a patch's own rows or
- * columns then weighs exactly 0 (1 - inf is -inf, and its maximum with 0
- * is 0), as adding 0 changes no sum. */
+/* A patch's square as accumulate reads it, and (once columns_of has run)
+ * the squared offsets of its columns, +inf past its last one: the squares
+ * of a group read together are all side pixels a side, and a pixel beyond
+ * a patch's own rows or columns then weighs exactly 0 (1 - inf is -inf,
+ * and its maximum with 0 is 0), as adding 0 changes no sum. whole: its
+ * centre is a whole pixel, and edge its square's edges less the centre. */
 typedef struct {
   float cx, cy;
   int x0, y0, x1, y1;
+  bool whole;
+  int edge[4];
   float dx2[CT_PATCH_SIDE_MAX];
 } patch_square;
 
@@ -110,11 +113,23 @@ square_of (const ct_binmap *map, float cx, float cy, float h, int side,
   q->y0 = (int) fy;
   q->x1 = (int) floorf (cx + h);
   q->y1 = (int) floorf (cy + h);
-  for (int j = 0; j < side; j++) {
-    int x = q->x0 + j;
-    q->dx2[j] = x <= q->x1 ? (x - cx) * (x - cx) : INFINITY;
+  q->whole = cx == floorf (cx) && cy == floorf (cy);
+  if (q->whole) {
+    q->edge[0] = q->x0 - (int) cx;
+    q->edge[1] = q->x1 - (int) cx;
+    q->edge[2] = q->y0 - (int) cy;
+    q->edge[3] = q->y1 - (int) cy;
   }
   return true;
+}
+
+static void
+columns_of (patch_square *q, int side)
+{
+  for (int j = 0; j < side; j++) {
+    int x = q->x0 + j;
+    q->dx2[j] = x <= q->x1 ? (x - q->cx) * (x - q->cx) : INFINITY;
+  }
 }
 
 /* How far pixel j of a square of radius h lies, on its axis, from the
@@ -198,12 +213,19 @@ add_pixel (const uint16_t *row, const float *k, int j, const uint16_t *place,
   *total += k[j];
 }
 
+/* Row r of a patch's square, its bins from the square's first column. */
+static inline const uint16_t *
+square_row (const ct_binmap *map, const patch_square *q, int r)
+{
+  return map->bins + (size_t) (q->y0 + r) * map->width + q->x0;
+}
+
 static inline const uint16_t *
 row_of (const ct_binmap *map, const patch_square *q, int r, float *dy2)
 {
   int y = q->y0 + r;
   *dy2 = y <= q->y1 ? (y - q->cy) * (y - q->cy) : INFINITY;
-  return map->bins + (size_t) y * map->width + q->x0;
+  return square_row (map, q, r);
 }
 
 /* accumulate for two or three patches at once, each its own adds in its own
@@ -212,7 +234,7 @@ row_of (const ct_binmap *map, const patch_square *q, int r, float *dy2)
  * third is a copy of the loop, not an index: over arrays indexed by the
  * patch, GCC kept the sums in memory and the loop ran at half the speed. */
 static void
-accumulate_group (const ct_binmap *map, const patch_square *q, int count,
+accumulate_group (const ct_binmap *map, patch_square *q, int count,
     int side, float h, const ct_hist_support **sup, ct_hist_scratch *s,
     float *total)
 {
@@ -221,6 +243,8 @@ accumulate_group (const ct_binmap *map, const patch_square *q, int count,
   float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f, tc = 0.0f;
   float ka[CT_PATCH_SIDE_MAX], kb[CT_PATCH_SIDE_MAX], kc[CT_PATCH_SIDE_MAX];
   size_t row_bytes = (size_t) side * sizeof (float);
+  for (int g = 0; g < count; g++)
+    columns_of (&q[g], side);
   bool cols_b = memcmp (q[1].dx2, q[0].dx2, row_bytes) == 0;
   bool cols_c = memcmp (q[count - 1].dx2, q[0].dx2, row_bytes) == 0;
   for (int r = 0; r < side; r++) {
@@ -250,6 +274,88 @@ accumulate_group (const ct_binmap *map, const patch_square *q, int count,
   total[0] = ta;
   total[1] = tb;
   total[2] = tc;
+}
+
+/* The weights of a square centred on a whole pixel with q's edges into s,
+ * computed as row_weights computes them: a whole pixel's offsets are whole
+ * numbers, so (x - cx)^2 is the same float for every such centre. Only
+ * the columns of spans_for's spans are kept, so that the weights and
+ * their sum are the bits accumulate_group adds. */
+static void
+kernel_for (const patch_square *q, float h, int side, ct_hist_scratch *s)
+{
+  float inv_h2 = 1.0f / (h * h), total = 0.0f;
+  for (int r = 0; r < side; r++) {
+    int dy = q->edge[2] + r;
+    float dy2 = dy <= q->edge[3] ? (float) dy * (float) dy : INFINITY;
+    float *k = s->kern + (size_t) r * side;
+    s->kern_lo[r] = side;
+    s->kern_hi[r] = -1;
+    for (int j = 0; j < side; j++) {
+      int dx = q->edge[0] + j;
+      float dx2 = dx <= q->edge[1] ? (float) dx * (float) dx : INFINITY;
+      k[j] = ct_epanechnikov ((dx2 + dy2) * inv_h2);
+      if (k[j] > 0.0f && j >= s->span_lo[r] && j <= s->span_hi[r]) {
+        if (j < s->kern_lo[r])
+          s->kern_lo[r] = j;
+        s->kern_hi[r] = j;
+      }
+    }
+    for (int j = s->kern_lo[r]; j <= s->kern_hi[r]; j++)
+      total += k[j];
+  }
+  memcpy (s->kern_edge, q->edge, sizeof s->kern_edge);
+  s->kern_total = total;
+  s->kern_h = h;
+}
+
+/* Whether the count squares of q can be read with s's kernel, computed
+ * for them if need be: all centred on whole pixels with the same edges. */
+static bool
+kernel_serves (const patch_square *q, int count, float h, int side,
+    ct_hist_scratch *s)
+{
+  if (side > CT_KERNEL_SIDE_MAX)
+    return false;
+  for (int g = 0; g < count; g++)
+    if (!q[g].whole || memcmp (q[g].edge, q[0].edge, sizeof q->edge) != 0)
+      return false;
+  if (s->kern_h != h || memcmp (s->kern_edge, q[0].edge,
+          sizeof s->kern_edge) != 0)
+    kernel_for (&q[0], h, side, s);
+  return true;
+}
+
+/* accumulate_group for squares kernel_serves: the kernel's weights of a
+ * row, and only those above 0, which add to no sum when left out. */
+static void
+accumulate_kernel (const ct_binmap *map, const patch_square *q, int count,
+    int side, const ct_hist_support **sup, ct_hist_scratch *s, float *total)
+{
+  const uint16_t *pa = sup[0]->place, *pb = sup[1]->place;
+  const uint16_t *pc = sup[count - 1]->place;
+  float *sa = s[0].sums, *sb = s[1].sums, *sc = s[count - 1].sums;
+  for (int r = 0; r < side; r++) {
+    int lo = s[0].kern_lo[r], hi = s[0].kern_hi[r];
+    const float *k = s[0].kern + (size_t) r * side;
+    const uint16_t *ra = square_row (map, &q[0], r);
+    const uint16_t *rb = square_row (map, &q[1], r);
+    if (count == 3) {
+      const uint16_t *rc = square_row (map, &q[2], r);
+      for (int j = lo; j <= hi; j++) {
+        sa[pa[ra[j]]] += k[j];
+        sb[pb[rb[j]]] += k[j];
+        sc[pc[rc[j]]] += k[j];
+      }
+    } else {
+      for (int j = lo; j <= hi; j++) {
+        sa[pa[ra[j]]] += k[j];
+        sb[pb[rb[j]]] += k[j];
+      }
+    }
+  }
+  for (int g = 0; g < count; g++)
+    total[g] = s[0].kern_total;
 }
 
 /* Eq. 9 from a patch's sums in s by the places of sup, which it leaves
@@ -298,7 +404,10 @@ flush (const ct_binmap *map, patch_square *q, int *n, int side, float h,
     out[at[0]] = patch_coefficient (map, q[0].cx, q[0].cy, h, sup[0], s);
   } else if (*n > 1) {
     float total[3];
-    accumulate_group (map, q, *n, side, h, sup, s, total);
+    if (kernel_serves (q, *n, h, side, &s[0]))
+      accumulate_kernel (map, q, *n, side, sup, s, total);
+    else
+      accumulate_group (map, q, *n, side, h, sup, s, total);
     for (int g = 0; g < *n; g++)
       out[at[g]] = coefficient (&s[g], sup[g], total[g]);
   }

@@ -119,6 +119,11 @@ void ct_binmap_new_frame (ct_binmap *map);
  * most 64. */
 #define CT_PATCH_SIDE_MAX (2 * 64 + 1)
 
+/* The largest side of a patch whose weights ct_hist_scratch keeps (a
+ * radius of 16 at most; the default is 6): larger ones are weighed row by
+ * row as they are read. */
+#define CT_KERNEL_SIDE_MAX (2 * 16 + 1)
+
 /* A reference's support: its bins of weight above 0, in bin order, and
  * for each of the 512 bins its place in that list. A bin outside it goes to
  * one of CT_HIST_SPILL places past the list, by its low bits: its sum meets
@@ -145,6 +150,16 @@ typedef struct {
    * radius span_h (0 until computed). */
   float span_h;
   int span_lo[CT_PATCH_SIDE_MAX], span_hi[CT_PATCH_SIDE_MAX];
+  /* Also in the first: the weights of a square centred on a whole pixel,
+   * as eq. 9's cells are, for the radius kern_h (0 until computed) and
+   * the square's edges kern_edge (x0, x1, y0, y1 less the centre). They
+   * are the same for every such square, so they are computed once, not
+   * for each: each row's weights above 0 lie in kern_lo..kern_hi, and
+   * kern_total is their sum in the order a patch adds them. */
+  float kern_h, kern_total;
+  int kern_edge[4];
+  int kern_lo[CT_KERNEL_SIDE_MAX], kern_hi[CT_KERNEL_SIDE_MAX];
+  float kern[CT_KERNEL_SIDE_MAX * CT_KERNEL_SIDE_MAX];
 } ct_hist_scratch;
 
 /* The Epanechnikov profile k(r^2) = 1 - r^2 for r^2 < 1, else 0 (and for

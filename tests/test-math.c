@@ -186,27 +186,33 @@ START_TEST (test_colour_groups_match_single_patches)
 {
   /* ct_colour_likelihood reads its patches three (or two) at a time; each
    * patch's sum must be the bits that reading it alone gives, for any
-   * radius (whole or not), any sub-pixel centre, a patch at or past the
-   * edge, and any corners hidden. Runs of one bin, as real patches have,
-   * and single pixels alternate on the map. */
+   * radius (whole or not, past the kept kernel's too), any sub-pixel
+   * centre or a whole pixel's (eq. 9's cells, read with the kept kernel),
+   * a patch at or past the edge, and any corners hidden. Runs of one bin,
+   * as real patches have, and single pixels alternate on the map. */
   enum { W = 48, H = 40, N = 7 };
   static uint16_t bins[W * H];
   static float refs[N * CT_HIST_BINS];
   static ct_hist_scratch group[3], alone;
   ct_rng r;
   ct_rng_seed (&r, 11);
-  const float radii[] = { 1.0f, 2.5f, 3.0f, 6.0f, 6.7f };
-  for (int trial = 0; trial < 400; trial++) {
+  const float radii[] = { 1.0f, 2.5f, 3.0f, 6.0f, 6.7f, 17.0f };
+  for (int trial = 0; trial < 600; trial++) {
     for (int i = 0; i < W * H; i++)
       bins[i] = (i / 3) % 2 ? (uint16_t) ct_rng_below (&r, 40)
           : (uint16_t) ((i / 6) % 5);
     ct_binmap m = { W, H, bins, NULL, 0 };
-    float h = radii[trial % 5];
+    float h = radii[trial % 6];
+    bool whole = trial % 12 >= 6;
     ct_pt c[N];
     bool vis[N];
     for (int i = 0; i < N; i++) {
       c[i].x = (float) (ct_rng_uniform (&r) * (W + 8) - 4);
       c[i].y = (float) (ct_rng_uniform (&r) * (H + 8) - 4);
+      if (whole) {
+        c[i].x = floorf (c[i].x);
+        c[i].y = floorf (c[i].y);
+      }
       vis[i] = ct_rng_uniform (&r) < 0.8;
       ct_patch_histogram (&m, (float) (ct_rng_uniform (&r) * W),
           (float) (ct_rng_uniform (&r) * H), 4.0f, refs + i * CT_HIST_BINS);
