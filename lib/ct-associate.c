@@ -89,37 +89,34 @@ typedef struct {
   double tol2;    /* squared motion difference that still counts as alike */
 } motion;
 
-/* The background's motion around a target: the median motion of the tracked
- * features in the ring between its box and the box grown by region_margin,
- * outside every other target. False with fewer than three such features. */
+/* Whether the ring between a target's box and the box grown by
+ * region_margin, outside every other target, holds three tracked features
+ * or more: background seen around the target, for the figure/ground test
+ * to set its corners against. */
 static bool
-background_motion (const ct_target *tg, const ct_observation *obs,
-    const ct_step_ctx *ctx, float *bx, float *by)
+background_around (const ct_target *tg, const ct_observation *obs,
+    const ct_step_ctx *ctx)
 {
-  enum { MAX_RING = 64 };
-  float rx[MAX_RING], ry[MAX_RING];
   ct_box outer = ct_box_grow (tg->box, (float) ctx->p->region_margin);
   int n = 0;
-  for (int j = 0; j < obs->n_feats && n < MAX_RING; j++) {
+  for (int j = 0; j < obs->n_feats && n < 3; j++) {
     const ct_klt_feature *f = &obs->feats[j];
-    if (f->status != CT_FEATURE_TRACKED || !ct_box_contains (&outer, f->x, f->y)
-        || ct_box_contains (&tg->box, f->x, f->y)
-        || ct_in_occlusion (ctx, f->x, f->y))
-      continue;
-    rx[n] = f->dx;
-    ry[n++] = f->dy;
+    if (f->status == CT_FEATURE_TRACKED && ct_box_contains (&outer, f->x, f->y)
+        && !ct_box_contains (&tg->box, f->x, f->y)
+        && !ct_in_occlusion (ctx, f->x, f->y))
+      n++;
   }
-  if (n < 3)
-    return false;
-  *bx = ct_median (rx, n);
-  *by = ct_median (ry, n);
-  return true;
+  return n >= 3;
 }
 
 /* The median KLT motion of the followed corners; with figure over ground,
  * of those among them that move unlike the background, when they are two
  * or more and a quarter of the followed at least; the box's last motion
- * when none is followed. */
+ * when none is followed. The background's motion is the image's dominant
+ * one, not the ring's median: a box that trails its target leaves the
+ * target's front in the ring, and on PETS 31% of the rings' medians moved
+ * by more than reassoc_motion under a still camera (docs/parameters.md,
+ * "Figure and ground against the image's dominant motion"). */
 static motion
 target_motion (const ct_target *tg, const ct_observation *obs,
     const ct_step_ctx *ctx)
@@ -139,13 +136,13 @@ target_motion (const ct_target *tg, const ct_observation *obs,
     }
   }
   /* Split on the pairs before any median reorders them. */
-  float fdx[32], fdy[32], bx, by;
+  float fdx[32], fdy[32];
   int moving = 0;
   if (p->figure_ground && m.followed >= 2
-      && background_motion (tg, obs, ctx, &bx, &by)) {
+      && background_around (tg, obs, ctx)) {
     double still2 = p->reassoc_motion * p->reassoc_motion;
     for (int k = 0; k < m.followed; k++) {
-      double ex = mdx[k] - bx, ey = mdy[k] - by;
+      double ex = mdx[k] - obs->dominant.x, ey = mdy[k] - obs->dominant.y;
       if (ex * ex + ey * ey > still2) {
         fdx[moving] = mdx[k];
         fdy[moving++] = mdy[k];

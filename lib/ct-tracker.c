@@ -745,12 +745,17 @@ process_frame (ct_tracker *t, const ct_frame *colour,
   double t1 = now_ms ();
 
   ct_observation obs = { NULL, 0, colour, &t->map, colour->width,
-    colour->height, { 0.0f, 0.0f } };
+    colour->height, { 0.0f, 0.0f }, { 0.0f, 0.0f } };
   obs.feats = ct_klt_features (t->klt, &obs.n_feats);
-  if (t->p.camera_motion) {
-    st = ct_camera_motion (t->klt, t->motion_scratch, &obs.camera, err);
+  if (t->p.camera_motion || t->p.figure_ground) {
+    ct_pt dominant;
+    st = ct_camera_motion (t->klt, t->motion_scratch, &dominant, err);
     if (st != CT_OK)
       return st;
+    if (t->p.camera_motion)
+      obs.camera = dominant;
+    if (t->p.figure_ground)
+      obs.dominant = dominant;
   }
   int n_stepped = start_and_choose (t, &obs);
   if (ct_pool_size (t->pool) > 1)

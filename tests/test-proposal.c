@@ -64,7 +64,8 @@ feat (uint32_t id, float x, float y, float dx, float dy, ct_feature_status s)
 static ct_observation
 observe (const ct_klt_feature *f, int n)
 {
-  ct_observation obs = { f, n, NULL, NULL, 640, 480, { 0.0f, 0.0f } };
+  ct_observation obs = { f, n, NULL, NULL, 640, 480, { 0.0f, 0.0f },
+    { 0.0f, 0.0f } };
   return obs;
 }
 
@@ -327,6 +328,43 @@ START_TEST (test_figure_over_ground)
 }
 END_TEST
 
+START_TEST (test_figure_against_dominant_motion)
+{
+  /* The same corners, but the ring around the box moves with the object,
+   * as the front of a target does beyond a box that trails it; the image's
+   * dominant motion is still. The ring's median would make the object's
+   * corners the distractors; against the dominant motion the static ones
+   * are. Then a camera panning with the object: everything static in the
+   * image moves by -8, so the corners that moved by 0 are the object's. */
+  ct_klt_feature f[8];
+  for (int i = 0; i < 4; i++) {
+    float d = i < 2 ? 0.0f : -8.0f;
+    f[i] = feat (10 + i, tg.est[i].x + d, tg.est[i].y, d, 0,
+        CT_FEATURE_TRACKED);
+  }
+  float ring[4][2] = { { 80, 80 }, { 140, 80 }, { 80, 140 }, { 140, 140 } };
+  for (int k = 0; k < 4; k++)
+    f[4 + k] = feat (50 + k, ring[k][0], ring[k][1], -8.0f, 0,
+        CT_FEATURE_TRACKED);
+  ct_observation obs = observe (f, 8);
+  params.figure_ground = 1;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
+  ck_assert_int_eq (tg.proposal[1].mode, CT_MODE_AR2);
+  ck_assert_int_eq (tg.proposal[2].mode, CT_MODE_KLT);
+  ck_assert_int_eq (tg.proposal[3].mode, CT_MODE_KLT);
+
+  for (int i = 0; i < 4; i++)
+    tg.assoc[i].feature = 10 + i;
+  obs.dominant.x = -8.0f;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_KLT);
+  ck_assert_int_eq (tg.proposal[1].mode, CT_MODE_KLT);
+  ck_assert_int_ne (tg.proposal[2].mode, CT_MODE_KLT);
+  ck_assert_int_ne (tg.proposal[3].mode, CT_MODE_KLT);
+}
+END_TEST
+
 START_TEST (test_camera_refine)
 {
   /* The coarse estimate (3, -1) picks the background's motion; the features
@@ -439,6 +477,7 @@ proposal_suite (void)
   tcase_add_test (tc, test_tolerance_grows_with_speed);
   tcase_add_test (tc, test_corner_without_history_takes_target_motion);
   tcase_add_test (tc, test_figure_over_ground);
+  tcase_add_test (tc, test_figure_against_dominant_motion);
   tcase_add_test (tc, test_camera_refine);
   tcase_add_test (tc, test_lost_corner_moves_with_camera);
   tcase_add_test (tc, test_occluders_reaching);

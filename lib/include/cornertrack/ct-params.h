@@ -100,12 +100,12 @@ typedef struct {
    * slow object keeps reassoc_motion. [0, 1]; 0.35. */
   double motion_ratio;
   /* Not in the paper. 1: the target's motion is taken from the followed
-   * corners that move unlike the background (the median motion of the
-   * features in a ring of region_margin around the box), when there are two
-   * or more and they are a quarter of the followed corners at least; static
-   * background corners inside a loose box then fail the motion test above
-   * instead of holding the box still. 0: the median of all followed corners
-   * (docs/evaluation.md). */
+   * corners that move unlike the background (the image's dominant motion,
+   * where a ring of region_margin around the box shows three tracked
+   * features or more), when there are two or more and they are a quarter
+   * of the followed corners at least; static background corners inside a
+   * loose box then fail the motion test above instead of holding the box
+   * still. 0: the median of all followed corners (docs/parameters.md). */
   int figure_ground;
   /* Not in the paper. 1: the camera's motion in each frame (the phase
    * correlation of a coarse pyramid level, refined on the tracked features
