@@ -295,13 +295,11 @@ START_TEST (test_corner_without_history_takes_target_motion)
 }
 END_TEST
 
-START_TEST (test_figure_over_ground)
+/* Corners 0-1 on static background, 2-3 on an object moving -8 px a frame,
+ * and four tracked features in the box's ring moving ring_dx. */
+static ct_observation
+object_and_ring (ct_klt_feature *f, float ring_dx)
 {
-  /* Two corners on static background inside the box, two on the object
-   * moving 8 px a frame, static features all around the box: the object's
-   * corners say how the target moves, the background ones are distractors.
-   * Without the rule the median (-4) suits neither. */
-  ct_klt_feature f[8];
   for (int i = 0; i < 4; i++) {
     float d = i < 2 ? 0.0f : -8.0f;
     f[i] = feat (10 + i, tg.est[i].x + d, tg.est[i].y, d, 0,
@@ -309,15 +307,33 @@ START_TEST (test_figure_over_ground)
   }
   float ring[4][2] = { { 80, 80 }, { 140, 80 }, { 80, 140 }, { 140, 140 } };
   for (int k = 0; k < 4; k++)
-    f[4 + k] = feat (50 + k, ring[k][0], ring[k][1], 0, 0,
+    f[4 + k] = feat (50 + k, ring[k][0], ring[k][1], ring_dx, 0,
         CT_FEATURE_TRACKED);
-  ct_observation obs = observe (f, 8);
-  params.figure_ground = 1;
-  ct_target_choose_proposals (&tg, &obs, &ctx);
+  return observe (f, 8);
+}
+
+/* object_and_ring's object corners followed, its background ones taken for
+ * distractors. */
+static void
+assert_object_followed (void)
+{
   ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
   ck_assert_int_eq (tg.proposal[1].mode, CT_MODE_AR2);
   ck_assert_int_eq (tg.proposal[2].mode, CT_MODE_KLT);
   ck_assert_int_eq (tg.proposal[3].mode, CT_MODE_KLT);
+}
+
+START_TEST (test_figure_over_ground)
+{
+  /* Two corners on static background inside the box, two on the object
+   * moving 8 px a frame, static features all around the box: the object's
+   * corners say how the target moves, the background ones are distractors.
+   * Without the rule the median (-4) suits neither. */
+  ct_klt_feature f[8];
+  ct_observation obs = object_and_ring (f, 0.0f);
+  params.figure_ground = 1;
+  ct_target_choose_proposals (&tg, &obs, &ctx);
+  assert_object_followed ();
 
   for (int i = 0; i < 4; i++)
     tg.assoc[i].feature = 10 + i;
@@ -337,22 +353,10 @@ START_TEST (test_figure_against_dominant_motion)
    * are. Then a camera panning with the object: everything static in the
    * image moves by -8, so the corners that moved by 0 are the object's. */
   ct_klt_feature f[8];
-  for (int i = 0; i < 4; i++) {
-    float d = i < 2 ? 0.0f : -8.0f;
-    f[i] = feat (10 + i, tg.est[i].x + d, tg.est[i].y, d, 0,
-        CT_FEATURE_TRACKED);
-  }
-  float ring[4][2] = { { 80, 80 }, { 140, 80 }, { 80, 140 }, { 140, 140 } };
-  for (int k = 0; k < 4; k++)
-    f[4 + k] = feat (50 + k, ring[k][0], ring[k][1], -8.0f, 0,
-        CT_FEATURE_TRACKED);
-  ct_observation obs = observe (f, 8);
+  ct_observation obs = object_and_ring (f, -8.0f);
   params.figure_ground = 1;
   ct_target_choose_proposals (&tg, &obs, &ctx);
-  ck_assert_int_eq (tg.proposal[0].mode, CT_MODE_AR2);
-  ck_assert_int_eq (tg.proposal[1].mode, CT_MODE_AR2);
-  ck_assert_int_eq (tg.proposal[2].mode, CT_MODE_KLT);
-  ck_assert_int_eq (tg.proposal[3].mode, CT_MODE_KLT);
+  assert_object_followed ();
 
   for (int i = 0; i < 4; i++)
     tg.assoc[i].feature = 10 + i;
