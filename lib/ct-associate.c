@@ -113,10 +113,10 @@ background_around (const ct_target *tg, const ct_observation *obs,
  * of those among them that move unlike the background, when they are two
  * or more and a quarter of the followed at least; the box's last motion
  * when none is followed. The background's motion is the image's dominant
- * one, not the ring's median: a box that trails its target leaves the
- * target's front in the ring, and on PETS 31% of the rings' medians moved
- * by more than reassoc_motion under a still camera (docs/parameters.md,
- * "Figure and ground against the image's dominant motion"). */
+ * one, not the ring's median: on PETS 31% of the rings' medians moved by
+ * more than reassoc_motion under a still camera, likely a trailing box's
+ * own target seen in its ring (docs/parameters.md, "Figure and ground
+ * against the image's dominant motion"). */
 static motion
 target_motion (const ct_target *tg, const ct_observation *obs,
     const ct_step_ctx *ctx)
