@@ -538,8 +538,8 @@ typedef struct {
   int width, height;
   ct_pt camera;                /* the camera's motion this frame, px
                                 * (ct_camera_refine); 0 when off */
-  ct_pt dominant;              /* the image's dominant motion, the same
-                                * estimate: what the figure/ground test
+  ct_pt dominant;              /* the image's dominant motion, camera's
+                                * estimate, which the figure/ground test
                                 * takes for the background's; 0 when
                                 * figure_ground is off */
 } ct_observation;
