@@ -190,19 +190,6 @@ row_weights (const patch_square *q, float dy2, int lo, int hi, float inv_h2,
     k[j] = ct_epanechnikov ((q->dx2[j] + dy2) * inv_h2);
 }
 
-/* Row weights for a patch of a three: the first patch's ka where its
- * columns (same_cols) and this row's offset are the first's, which on one
- * grid (eq. 9's cells) they are; else its own, into own. */
-static inline const float *
-row_weights_or_first (const patch_square *q, float dy2, bool same_cols,
-    float dya2, const float *ka, int lo, int hi, float inv_h2, float *own)
-{
-  if (same_cols && dy2 == dya2)
-    return ka;
-  row_weights (q, dy2, lo, hi, inv_h2, own);
-  return own;
-}
-
 /* Pixel j of a row of a patch's square (row: its bins from the square's
  * first column; k: its weights), as accumulate adds it. */
 static inline void
@@ -242,32 +229,29 @@ accumulate_group (const ct_binmap *map, patch_square *q, int count,
   const uint16_t *pc = sup[count - 1]->place;
   float inv_h2 = 1.0f / (h * h), ta = 0.0f, tb = 0.0f, tc = 0.0f;
   float ka[CT_PATCH_SIDE_MAX], kb[CT_PATCH_SIDE_MAX], kc[CT_PATCH_SIDE_MAX];
-  size_t row_bytes = (size_t) side * sizeof (float);
+  /* Squares on eq. 9's grid share their weights, and accumulate_kernel
+   * reads those kept once; the ones here are off it, each its own. */
   for (int g = 0; g < count; g++)
     columns_of (&q[g], side);
-  bool cols_b = memcmp (q[1].dx2, q[0].dx2, row_bytes) == 0;
-  bool cols_c = memcmp (q[count - 1].dx2, q[0].dx2, row_bytes) == 0;
   for (int r = 0; r < side; r++) {
     float dya2, dyb2, dyc2;
     const uint16_t *ra = row_of (map, &q[0], r, &dya2);
     const uint16_t *rb = row_of (map, &q[1], r, &dyb2);
     int lo = s[0].span_lo[r], hi = s[0].span_hi[r];
     row_weights (&q[0], dya2, lo, hi, inv_h2, ka);
-    const float *wb = row_weights_or_first (&q[1], dyb2, cols_b, dya2, ka,
-        lo, hi, inv_h2, kb);
+    row_weights (&q[1], dyb2, lo, hi, inv_h2, kb);
     if (count == 3) {
       const uint16_t *rc = row_of (map, &q[2], r, &dyc2);
-      const float *wc = row_weights_or_first (&q[2], dyc2, cols_c, dya2,
-          ka, lo, hi, inv_h2, kc);
+      row_weights (&q[2], dyc2, lo, hi, inv_h2, kc);
       for (int j = lo; j <= hi; j++) {
         add_pixel (ra, ka, j, pa, s[0].sums, &ta);
-        add_pixel (rb, wb, j, pb, s[1].sums, &tb);
-        add_pixel (rc, wc, j, pc, s[2].sums, &tc);
+        add_pixel (rb, kb, j, pb, s[1].sums, &tb);
+        add_pixel (rc, kc, j, pc, s[2].sums, &tc);
       }
     } else {
       for (int j = lo; j <= hi; j++) {
         add_pixel (ra, ka, j, pa, s[0].sums, &ta);
-        add_pixel (rb, wb, j, pb, s[1].sums, &tb);
+        add_pixel (rb, kb, j, pb, s[1].sums, &tb);
       }
     }
   }
