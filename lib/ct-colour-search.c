@@ -58,17 +58,23 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed)
 {
   const ct_params *p = ctx->p;
-  ct_box b = tg->box;
+  ct_box whole = tg->box, b = whole;
   ct_pt before = tg->proposed;
   tg->box_rho = -1.0;
   tg->proposed.x = tg->proposed.y = 0.0f;
-  /* Mean shift cannot see the part of a box outside the image and pulls it
-   * back in: a target leaving the frame would stay at its edge. */
   if (p->colour_search == CT_COLOUR_SEARCH_OFF
       || (p->colour_search == CT_COLOUR_SEARCH_LOST
           && followed >= CT_SEARCH_HELD)
-      || !ct_box_inside (b, obs->width, obs->height))
+      || ct_box_visible_fraction (b, obs->width, obs->height)
+      < CT_BOX_VISIBLE_MIN)
     return;
+  /* Mean shift sees only the pixels inside the image, and the kernel of a
+   * box across its edge pulls the box back in over them: a target leaving
+   * the frame would stay at its edge. The part inside is searched instead,
+   * and the whole box moves by that part's shift. */
+  bool clipped = !ct_box_inside (b, obs->width, obs->height);
+  if (clipped)
+    b = ct_box_clip (b, obs->width, obs->height);
   float reach = fmaxf (b.w, b.h);
   double rho0, rho;
   /* The box's histogram, and the result's in box_scratch, are kept for the
@@ -89,6 +95,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
         CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho_last0, &rho_last,
         NULL);
     if (rho_last > rho) {
+      clipped = false;
       s = t;
       rho = rho_last;
     } else {
@@ -97,7 +104,15 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   }
   if (!(rho > rho0 + CT_SEARCH_GAIN_MARGIN))
     return;
-  float dx = s.x - b.x, dy = s.y - b.y;
+  /* s places the part the search read: the part inside the image, or, from
+   * the zero-motion start, a whole box. */
+  ct_box to = s;
+  if (clipped) {
+    to = whole;
+    to.x += s.x - b.x;
+    to.y += s.y - b.y;
+  }
+  float dx = to.x - whole.x, dy = to.y - whole.y;
   tg->proposed.x = dx;
   tg->proposed.y = dy;
   /* Against corners that KLT follows, one frame's pull is not enough: in a
@@ -119,7 +134,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * measured motion: fed back, each correction was taken for motion and the
    * box overshot. */
   tg->box_rho = rho;
-  tg->box = s;
+  tg->box = to;
   shift_target (tg, p, dx, dy);
 }
 

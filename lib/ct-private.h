@@ -684,6 +684,10 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
  * velocity instead (an AR(2) on the box, as eq. 5 does for one corner). */
 #define CT_BOX_MIN_FOLLOWED 1
 
+/* A box with less of itself inside the image than this is lost, and not
+ * searched for by colour. */
+#define CT_BOX_VISIBLE_MIN 0.25f
+
 /* ---- the box's colour search (ct-colour-search.c) ---- */
 
 /* With this many corners followed by KLT, the corners hold the box:

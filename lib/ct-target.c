@@ -191,7 +191,8 @@ update_state (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx,
       ? (float) ((double) anchored / n * fmax (colour, 0.0)) : 0.0f;
 
   bool outside = !ct_box_centre_inside (tg->box, obs->width, obs->height)
-      || ct_box_visible_fraction (tg->box, obs->width, obs->height) < 0.25f;
+      || ct_box_visible_fraction (tg->box, obs->width, obs->height)
+      < CT_BOX_VISIBLE_MIN;
   if (outside)
     tg->state = CT_TRACK_LOST;
   else if (2 * occluded >= n)

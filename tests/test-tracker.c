@@ -416,6 +416,40 @@ START_TEST (test_colour_search_without_features)
 }
 END_TEST
 
+/* The disc rises until a quarter of it is above the frame, then runs along
+ * the top edge: its box, across the edge, is still moved by its colour. */
+START_TEST (test_colour_search_across_edge)
+{
+  enum { W = 160, H = 120 };
+  static uint8_t rgb[W * H * 3], gray[W * H];
+  ct_box b = { 30, 30, 20, 20 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
+      CT_OK);
+  float cx = 40, cy = 40;
+  ct_rng noise;
+  ct_rng_seed (&noise, 9);
+  for (int f = 0; f < 30; f++) {
+    draw_disc (rgb, gray, W, H, cx, cy, &noise);
+    ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb }, { W * 3 } };
+    ct_gray_view g = { gray, W, H, W };
+    ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, NULL), CT_OK);
+    if (cy > 5.0f)
+      cy -= 5.0f;
+    else
+      cx += 3.0f;
+  }
+  cx -= 3.0f;
+  int n;
+  const ct_track *t = ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (n, 1);
+  ct_box truth = { cx - 10, cy - 10, 20, 20 };
+  float err = box_centre_error (t[0].box, truth);
+  printf ("disc along the top edge: box %.1f,%.1f, centre error %.2f px\n",
+      t[0].box.x, t[0].box.y, err);
+  ck_assert_float_le (err, 3.0f);
+}
+END_TEST
+
 /* The published box of the first of three objects whose heights grow
  * downwards (h = y / 3), the first walking down while its size stays. */
 static ct_box
@@ -489,6 +523,7 @@ tracker_suite (void)
   tcase_add_test (api, test_yuv_matches_rgb);
   tcase_add_test (api, test_duplicates);
   tcase_add_test (api, test_colour_search_without_features);
+  tcase_add_test (api, test_colour_search_across_edge);
   tcase_add_test (api, test_perspective_sizes_published_boxes);
   suite_add_tcase (s, api);
   return s;
