@@ -360,29 +360,31 @@ START_TEST (test_duplicates)
 }
 END_TEST
 
-/* A red disc of radius 10 at (cx, cy) on plain gray, whose luma is fresh
- * noise every frame: colour that stays, and no feature KLT can follow from
- * one frame to the next (as under heavy motion blur). */
+/* Tracks one frame of a red disc of radius 10 at (cx, cy) on plain gray,
+ * whose luma is fresh noise every frame: colour that stays, and no feature
+ * KLT can follow from one frame to the next (as under heavy motion blur). */
 static void
-draw_disc (uint8_t *rgb, uint8_t *gray, int w, int h, float cx, float cy,
-    ct_rng *noise)
+track_disc (float cx, float cy, ct_rng *noise)
 {
-  for (int y = 0; y < h; y++)
-    for (int x = 0; x < w; x++) {
+  enum { W = 160, H = 120 };
+  static uint8_t rgb[W * H * 3], gray[W * H];
+  for (int y = 0; y < H; y++)
+    for (int x = 0; x < W; x++) {
       float d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
       bool in = d2 < 100.0f;
-      uint8_t *p = rgb + (y * w + x) * 3;
+      uint8_t *p = rgb + (y * W + x) * 3;
       p[0] = in ? 200 : 110;
       p[1] = in ? 40 : 110;
       p[2] = in ? 40 : 110;
-      gray[y * w + x] = (uint8_t) ct_rng_below (noise, 256);
+      gray[y * W + x] = (uint8_t) ct_rng_below (noise, 256);
     }
+  ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb }, { W * 3 } };
+  ct_gray_view g = { gray, W, H, W };
+  ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, NULL), CT_OK);
 }
 
 START_TEST (test_colour_search_without_features)
 {
-  enum { W = 160, H = 120 };
-  static uint8_t rgb[W * H * 3], gray[W * H];
   float err[2];
   for (int search = 0; search < 2; search++) {
     ct_tracker_free (tracker);
@@ -396,12 +398,8 @@ START_TEST (test_colour_search_without_features)
     float cx = 40, cy = 60;
     ct_rng noise;
     ct_rng_seed (&noise, 9);
-    for (int f = 0; f < 20; f++, cx += 4.0f) {
-      draw_disc (rgb, gray, W, H, cx, cy, &noise);
-      ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb }, { W * 3 } };
-      ct_gray_view g = { gray, W, H, W };
-      ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, NULL), CT_OK);
-    }
+    for (int f = 0; f < 20; f++, cx += 4.0f)
+      track_disc (cx, cy, &noise);
     cx -= 4.0f;
     int n;
     const ct_track *t = ct_tracker_get_tracks (tracker, &n);
@@ -420,8 +418,6 @@ END_TEST
  * the top edge: its box, across the edge, is still moved by its colour. */
 START_TEST (test_colour_search_across_edge)
 {
-  enum { W = 160, H = 120 };
-  static uint8_t rgb[W * H * 3], gray[W * H];
   ct_box b = { 30, 30, 20, 20 };
   ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
       CT_OK);
@@ -429,10 +425,7 @@ START_TEST (test_colour_search_across_edge)
   ct_rng noise;
   ct_rng_seed (&noise, 9);
   for (int f = 0; f < 30; f++) {
-    draw_disc (rgb, gray, W, H, cx, cy, &noise);
-    ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb }, { W * 3 } };
-    ct_gray_view g = { gray, W, H, W };
-    ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, NULL), CT_OK);
+    track_disc (cx, cy, &noise);
     if (cy > 5.0f)
       cy -= 5.0f;
     else
