@@ -383,6 +383,27 @@ track_disc (float cx, float cy, ct_rng *noise)
   ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, NULL), CT_OK);
 }
 
+/* Starts the one target on a disc whose box is at (x, y), and its noise. */
+static void
+start_disc (float x, float y, ct_rng *noise)
+{
+  ct_box b = { x, y, 20, 20 };
+  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
+      CT_OK);
+  ct_rng_seed (noise, 9);
+}
+
+/* The centre error of the one track against the disc at (cx, cy). */
+static float
+disc_error (float cx, float cy)
+{
+  int n;
+  const ct_track *t = ct_tracker_get_tracks (tracker, &n);
+  ck_assert_int_eq (n, 1);
+  ct_box truth = { cx - 10, cy - 10, 20, 20 };
+  return box_centre_error (t[0].box, truth);
+}
+
 START_TEST (test_colour_search_without_features)
 {
   float err[2];
@@ -392,20 +413,12 @@ START_TEST (test_colour_search_without_features)
         : CT_COLOUR_SEARCH_OFF;
     ct_rng_seed (&rng, 1);
     ck_assert_int_eq (ct_tracker_new (&params, &rng, &tracker, NULL), CT_OK);
-    ct_box b = { 30, 50, 20, 20 };
-    ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
-        CT_OK);
     float cx = 40, cy = 60;
     ct_rng noise;
-    ct_rng_seed (&noise, 9);
+    start_disc (30, 50, &noise);
     for (int f = 0; f < 20; f++, cx += 4.0f)
       track_disc (cx, cy, &noise);
-    cx -= 4.0f;
-    int n;
-    const ct_track *t = ct_tracker_get_tracks (tracker, &n);
-    ck_assert_int_eq (n, 1);
-    ct_box truth = { cx - 10, cy - 10, 20, 20 };
-    err[search] = box_centre_error (t[0].box, truth);
+    err[search] = disc_error (cx - 4.0f, cy);
     printf ("flickering disc, colour search %s: centre error %.2f px\n",
         search ? "always" : "off", err[search]);
   }
@@ -418,12 +431,9 @@ END_TEST
  * the top edge: its box, across the edge, is still moved by its colour. */
 START_TEST (test_colour_search_across_edge)
 {
-  ct_box b = { 30, 30, 20, 20 };
-  ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
-      CT_OK);
   float cx = 40, cy = 40;
   ct_rng noise;
-  ct_rng_seed (&noise, 9);
+  start_disc (30, 30, &noise);
   for (int f = 0; f < 30; f++) {
     track_disc (cx, cy, &noise);
     if (cy > 5.0f)
@@ -431,14 +441,8 @@ START_TEST (test_colour_search_across_edge)
     else
       cx += 3.0f;
   }
-  cx -= 3.0f;
-  int n;
-  const ct_track *t = ct_tracker_get_tracks (tracker, &n);
-  ck_assert_int_eq (n, 1);
-  ct_box truth = { cx - 10, cy - 10, 20, 20 };
-  float err = box_centre_error (t[0].box, truth);
-  printf ("disc along the top edge: box %.1f,%.1f, centre error %.2f px\n",
-      t[0].box.x, t[0].box.y, err);
+  float err = disc_error (cx - 3.0f, cy);
+  printf ("disc along the top edge: centre error %.2f px\n", err);
   ck_assert_float_le (err, 3.0f);
 }
 END_TEST
