@@ -53,50 +53,70 @@ beside_another (const ct_step_ctx *ctx, ct_box b, float margin)
   return false;
 }
 
+/* Mean shift from start, over its part inside the image: mean shift sees
+ * only the pixels inside, and the kernel of a box across the image's edge
+ * pulls it back in over them, so a target leaving the frame would stay at
+ * its edge. Returns where the whole box goes, moved by its part's shift;
+ * *part is where the part went, and the rest is ct_mean_shift's. */
+static ct_box
+search_from (const ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, ct_box start, float reach, double *rho_start,
+    double *rho, float *start_hist, ct_box *part)
+{
+  bool clipped = !ct_box_inside (start, obs->width, obs->height);
+  ct_box b = clipped ? ct_box_clip (start, obs->width, obs->height) : start;
+  *part = ct_mean_shift (obs->map, obs->frame, b, tg->model,
+      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, rho_start, rho,
+      start_hist);
+  if (!clipped)
+    return *part;
+  start.x += part->x - b.x;
+  start.y += part->y - b.y;
+  return start;
+}
+
 void
 ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed)
 {
   const ct_params *p = ctx->p;
-  ct_box whole = tg->box, b = whole;
+  ct_box b = tg->box;
+  int w = obs->width, h = obs->height;
   ct_pt before = tg->proposed;
   tg->box_rho = -1.0;
   tg->proposed.x = tg->proposed.y = 0.0f;
   if (p->colour_search == CT_COLOUR_SEARCH_OFF
       || (p->colour_search == CT_COLOUR_SEARCH_LOST
           && followed >= CT_SEARCH_HELD)
-      || ct_box_visible_fraction (b, obs->width, obs->height)
-      < CT_BOX_VISIBLE_MIN)
+      || ct_box_visible_fraction (b, w, h) < CT_BOX_VISIBLE_MIN)
     return;
-  /* Mean shift sees only the pixels inside the image, and the kernel of a
-   * box across its edge pulls the box back in over them: a target leaving
-   * the frame would stay at its edge. The part inside is searched instead,
-   * and the whole box moves by that part's shift. */
-  bool clipped = !ct_box_inside (b, obs->width, obs->height);
-  if (clipped)
-    b = ct_box_clip (b, obs->width, obs->height);
-  float reach = fmaxf (b.w, b.h);
+  /* Both starts may move as far as the box's part in view is long. */
+  ct_box in_view = ct_box_inside (b, w, h) ? b : ct_box_clip (b, w, h);
+  float reach = fmaxf (in_view.w, in_view.h);
   double rho0, rho;
   /* The box's histogram, and the result's in box_scratch, are kept for the
    * surround model's verdict below: the search has read both. */
   float *hist_b = ctx->box_scratch + CT_HIST_BINS;
   const float *hist_s = ctx->box_scratch;
-  ct_box s = ct_mean_shift (obs->map, obs->frame, b, tg->model,
-      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho0, &rho, hist_b);
+  ct_box s;
+  ct_box to = search_from (tg, obs, ctx, b, reach, &rho0, &rho, hist_b,
+      &s);
   tg->box_rho = rho0;
   /* A poor match where the box coasted, on a velocity its target may no
    * longer have (a bounce, a turn): mean shift's basin is about the box's
    * size, so the search also starts from where the target was, the
-   * zero-motion hypothesis, and keeps the better match. */
-  if (rho < p->colour_hold && ct_box_inside (last, obs->width, obs->height)
-      && (last.x != b.x || last.y != b.y)) {
+   * zero-motion hypothesis, and keeps the better match. Searched by its
+   * part in view too when it was across the edge, it lost PETS 0.002 MOTA
+   * for deer's 0.003 (24 seeds; docs/parameters.md). */
+  if (rho < p->colour_hold && ct_box_inside (last, w, h)
+      && (last.x != in_view.x || last.y != in_view.y)) {
     double rho_last0, rho_last;
-    ct_box t = ct_mean_shift (obs->map, obs->frame, last, tg->model,
-        CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, &rho_last0, &rho_last,
-        NULL);
+    ct_box t_part;
+    ct_box t = search_from (tg, obs, ctx, last, reach, &rho_last0,
+        &rho_last, NULL, &t_part);
     if (rho_last > rho) {
-      clipped = false;
-      s = t;
+      to = t;
+      s = t_part;
       rho = rho_last;
     } else {
       hist_s = NULL;
@@ -104,15 +124,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   }
   if (!(rho > rho0 + CT_SEARCH_GAIN_MARGIN))
     return;
-  /* s places the part the search read: the part inside the image, or, from
-   * the zero-motion start, a whole box. */
-  ct_box to = s;
-  if (clipped) {
-    to = whole;
-    to.x += s.x - b.x;
-    to.y += s.y - b.y;
-  }
-  float dx = to.x - whole.x, dy = to.y - whole.y;
+  float dx = to.x - b.x, dy = to.y - b.y;
   tg->proposed.x = dx;
   tg->proposed.y = dy;
   /* Against corners that KLT follows, one frame's pull is not enough: in a
@@ -127,7 +139,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * target is that target: there too the surround model must allow the
    * shift. A box alone, that only its colour moves (a bag, a ball whose
    * corners blur), is moved by the background model's search alone. */
-  if ((held || beside_another (ctx, b, (float) p->region_margin))
+  if ((held || beside_another (ctx, in_view, (float) p->region_margin))
       && !surround_allows (tg, obs, ctx, hist_b, s, hist_s))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'
