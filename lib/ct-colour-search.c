@@ -53,6 +53,32 @@ beside_another (const ct_step_ctx *ctx, ct_box b, float margin)
   return false;
 }
 
+/* b moved by sign times offset, in b's own width and height. */
+static ct_box
+offset_box (ct_box b, ct_pt offset, float sign)
+{
+  b.x += sign * offset.x * b.w;
+  b.y += sign * offset.y * b.h;
+  return b;
+}
+
+void
+ct_target_measure_search_offset (ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx)
+{
+  ct_box b = tg->box;
+  tg->search_offset.x = tg->search_offset.y = 0.0f;
+  if (ctx->p->colour_search == CT_COLOUR_SEARCH_OFF
+      || !ct_box_inside (b, obs->width, obs->height))
+    return;
+  double rho0, rho;
+  ct_box to = ct_mean_shift (obs->map, obs->frame, b, tg->model,
+      CT_MEAN_SHIFT_STEPS, fmaxf (b.w, b.h), ctx->box_scratch, &rho0, &rho,
+      NULL);
+  tg->search_offset.x = (to.x - b.x) / b.w;
+  tg->search_offset.y = (to.y - b.y) / b.h;
+}
+
 /* Mean shift from start, over its part inside the image: mean shift sees
  * only the pixels inside, and the kernel of a box across the image's edge
  * pulls it back in over them, so a target leaving the frame would stay at
@@ -99,8 +125,17 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   float *hist_b = ctx->box_scratch + CT_HIST_BINS;
   const float *hist_s = ctx->box_scratch;
   ct_box s;
-  ct_box to = search_from (tg, obs, ctx, b, reach, &rho0, &rho, hist_b,
-      &s);
+  bool held = followed >= CT_SEARCH_HELD;
+  bool beside = beside_another (ctx, in_view, (float) p->region_margin);
+  /* Where the search alone moves the box, its fixed point's offset from
+   * the target (ct_target_measure_search_offset) is taken out: the search
+   * starts from the box moved by it and the box goes to where it settles
+   * less it. Against followed corners or beside another target, where
+   * the first frame's offset of a small walker does not hold (PETS), the
+   * search runs from the box itself (docs/parameters.md). */
+  ct_pt off = held || beside ? (ct_pt) { 0.0f, 0.0f } : tg->search_offset;
+  ct_box to = offset_box (search_from (tg, obs, ctx, offset_box (b, off,
+              1.0f), reach, &rho0, &rho, hist_b, &s), off, -1.0f);
   tg->box_rho = rho0;
   /* A poor match where the box coasted, on a velocity its target may no
    * longer have (a bounce, a turn): mean shift's basin is about the box's
@@ -112,10 +147,10 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
       && (last.x != in_view.x || last.y != in_view.y)) {
     double rho_last0, rho_last;
     ct_box t_part;
-    ct_box t = search_from (tg, obs, ctx, last, reach, &rho_last0,
-        &rho_last, NULL, &t_part);
+    ct_box t = search_from (tg, obs, ctx, offset_box (last, off, 1.0f),
+        reach, &rho_last0, &rho_last, NULL, &t_part);
     if (rho_last > rho) {
-      to = t;
+      to = offset_box (t, off, -1.0f);
       s = t_part;
       rho = rho_last;
     } else {
@@ -132,15 +167,13 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * the search's gains are noise, each shift carries the corners off their
    * features, and KLT keeps them there. A box the corners let drift off its
    * target is pulled back the same way frame after frame. */
-  bool held = followed >= CT_SEARCH_HELD;
   if (held && before.x * dx + before.y * dy <= 0.0f)
     return;
   /* Whatever holds the box, the likeliest look-alike beside another
    * target is that target: there too the surround model must allow the
    * shift. A box alone, that only its colour moves (a bag, a ball whose
    * corners blur), is moved by the background model's search alone. */
-  if ((held || beside_another (ctx, in_view, (float) p->region_margin))
-      && !surround_allows (tg, obs, ctx, hist_b, s, hist_s))
+  if ((held || beside) && !surround_allows (tg, obs, ctx, hist_b, s, hist_s))
     return;
   /* The shift stays out of the box's velocity, which remains the corners'
    * measured motion: fed back, each correction was taken for motion and the

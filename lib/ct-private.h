@@ -488,6 +488,8 @@ typedef struct {
   double box_rho;    /* the box search's coefficient, -1 when it did not run */
   ct_pt proposed;    /* the shift the box search proposed last frame, (0, 0)
                       * where it proposed none */
+  ct_pt search_offset; /* the box search's own offset from its target
+                        * (ct_target_measure_search_offset) */
   ct_keymodel keys;  /* its first box's keypoints (keypoint_recovery) */
 
   float box_vx, box_vy; /* the box's last measured motion, px per frame,
@@ -704,10 +706,21 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
  * the box (CT_SEARCH_HELD) and the search of the frame before did not
  * propose a shift the same way, or, with tg->surround, the corners hold
  * the box or another target's box (ctx->occluders) reaches its ring and
- * the surround model matches the shifted box worse. Sets tg->box_rho and
+ * the surround model matches the shifted box worse. Where neither holds,
+ * the search runs from the box moved by tg->search_offset, and the box goes
+ * to where it settles less that offset. Sets tg->box_rho and
  * tg->proposed. */
 void ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed);
+
+/* Sets tg->search_offset on its first frame, where tg->box is the truth:
+ * where mean shift settles from it towards tg->model, less the box, in its
+ * width and height. Ning et al.'s weights keep the target's colours that
+ * its ring lacks, and where those lie off the box's centre, the search's
+ * fixed point lies off it too. (0, 0) without a search or for a box not
+ * wholly in the frame. */
+void ct_target_measure_search_offset (ct_target *tg,
+    const ct_observation *obs, ct_step_ctx *ctx);
 
 /* Blends the box's current colour into tg->model by
  * ct_params.model_update, after the step has set tg->state and

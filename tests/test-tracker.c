@@ -360,22 +360,52 @@ START_TEST (test_duplicates)
 }
 END_TEST
 
-/* Tracks one frame of a red disc of radius 10 at (cx, cy) on plain gray,
- * whose luma is fresh noise every frame: colour that stays, and no feature
- * KLT can follow from one frame to the next (as under heavy motion blur). */
+/* The colour of pixel (x, y) of a frame whose object is at (cx, cy). */
+typedef void (*paint_fn) (int x, int y, float cx, float cy, uint8_t *rgb);
+
 static void
-track_disc (float cx, float cy, ct_rng *noise)
+put (uint8_t *p, uint8_t r, uint8_t g, uint8_t b)
+{
+  p[0] = r;
+  p[1] = g;
+  p[2] = b;
+}
+
+/* A red disc of radius 10 on plain gray. */
+static void
+paint_disc (int x, int y, float cx, float cy, uint8_t *p)
+{
+  if ((x - cx) * (x - cx) + (y - cy) * (y - cy) < 100.0f)
+    put (p, 200, 40, 40);
+  else
+    put (p, 110, 110, 110);
+}
+
+/* A 20x20 square, red left of cx and blue right of it, on red with a gray
+ * stripe every eighth column: the background weights keep the blue half
+ * and weigh the red one down, so mean shift settles right of the square. */
+static void
+paint_halves (int x, int y, float cx, float cy, uint8_t *p)
+{
+  if (fabsf (x + 0.5f - cx) < 10.0f && fabsf (y + 0.5f - cy) < 10.0f)
+    put (p, x < cx ? 200 : 40, 40, x < cx ? 40 : 200);
+  else if (x % 8 == 0)
+    put (p, 110, 110, 110);
+  else
+    put (p, 200, 40, 40);
+}
+
+/* Tracks one frame painted by paint around (cx, cy), whose luma is fresh
+ * noise every frame: colour that stays, and no feature KLT can follow from
+ * one frame to the next (as under heavy motion blur). */
+static void
+track_painted (paint_fn paint, float cx, float cy, ct_rng *noise)
 {
   enum { W = 160, H = 120 };
   static uint8_t rgb[W * H * 3], gray[W * H];
   for (int y = 0; y < H; y++)
     for (int x = 0; x < W; x++) {
-      float d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
-      bool in = d2 < 100.0f;
-      uint8_t *p = rgb + (y * W + x) * 3;
-      p[0] = in ? 200 : 110;
-      p[1] = in ? 40 : 110;
-      p[2] = in ? 40 : 110;
+      paint (x, y, cx, cy, rgb + (y * W + x) * 3);
       gray[y * W + x] = (uint8_t) ct_rng_below (noise, 256);
     }
   ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb }, { W * 3 } };
@@ -383,7 +413,7 @@ track_disc (float cx, float cy, ct_rng *noise)
   ck_assert_int_eq (ct_tracker_process (tracker, &fr, &g, NULL), CT_OK);
 }
 
-/* Starts the one target on a disc whose box is at (x, y), and its noise. */
+/* Starts the one target on a 20x20 box at (x, y), and its noise. */
 static void
 start_disc (float x, float y, ct_rng *noise)
 {
@@ -393,7 +423,8 @@ start_disc (float x, float y, ct_rng *noise)
   ct_rng_seed (noise, 9);
 }
 
-/* The centre error of the one track against the disc at (cx, cy). */
+/* The centre error of the one track against a 20x20 box centred at (cx,
+ * cy). */
 static float
 disc_error (float cx, float cy)
 {
@@ -417,7 +448,7 @@ START_TEST (test_colour_search_without_features)
     ct_rng noise;
     start_disc (30, 50, &noise);
     for (int f = 0; f < 20; f++, cx += 4.0f)
-      track_disc (cx, cy, &noise);
+      track_painted (paint_disc, cx, cy, &noise);
     err[search] = disc_error (cx - 4.0f, cy);
     printf ("flickering disc, colour search %s: centre error %.2f px\n",
         search ? "always" : "off", err[search]);
@@ -435,7 +466,7 @@ START_TEST (test_colour_search_across_edge)
   ct_rng noise;
   start_disc (30, 30, &noise);
   for (int f = 0; f < 30; f++) {
-    track_disc (cx, cy, &noise);
+    track_painted (paint_disc, cx, cy, &noise);
     if (cy > 5.0f)
       cy -= 5.0f;
     else
@@ -444,6 +475,24 @@ START_TEST (test_colour_search_across_edge)
   float err = disc_error (cx - 3.0f, cy);
   printf ("disc along the top edge: centre error %.2f px\n", err);
   ck_assert_float_le (err, 3.0f);
+}
+END_TEST
+
+/* The square of paint_halves moves right under flickering luma, so that
+ * only the colour search moves its box: the search's own offset, measured
+ * on the first frame, keeps the box on the square rather than on the mode
+ * right of it. */
+START_TEST (test_colour_search_offset)
+{
+  float cx = 40, cy = 60;
+  ct_rng noise;
+  start_disc (cx - 10, cy - 10, &noise);
+  for (int f = 0; f < 20; f++, cx += 3.0f)
+    track_painted (paint_halves, cx, cy, &noise);
+  float err = disc_error (cx - 3.0f, cy);
+  printf ("two-coloured square, colour search alone: centre error %.2f px\n",
+      err);
+  ck_assert_float_le (err, 1.5f);
 }
 END_TEST
 
@@ -521,6 +570,7 @@ tracker_suite (void)
   tcase_add_test (api, test_duplicates);
   tcase_add_test (api, test_colour_search_without_features);
   tcase_add_test (api, test_colour_search_across_edge);
+  tcase_add_test (api, test_colour_search_offset);
   tcase_add_test (api, test_perspective_sizes_published_boxes);
   suite_add_tcase (s, api);
   return s;
