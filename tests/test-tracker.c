@@ -415,7 +415,7 @@ track_painted (paint_fn paint, float cx, float cy, ct_rng *noise)
 
 /* Starts the one target on a 20x20 box at (x, y), and its noise. */
 static void
-start_disc (float x, float y, ct_rng *noise)
+start_object (float x, float y, ct_rng *noise)
 {
   ct_box b = { x, y, 20, 20 };
   ck_assert_int_eq (ct_tracker_add_target (tracker, &b, 0, NULL, NULL),
@@ -426,7 +426,7 @@ start_disc (float x, float y, ct_rng *noise)
 /* The centre error of the one track against a 20x20 box centred at (cx,
  * cy). */
 static float
-disc_error (float cx, float cy)
+object_error (float cx, float cy)
 {
   int n;
   const ct_track *t = ct_tracker_get_tracks (tracker, &n);
@@ -446,10 +446,10 @@ START_TEST (test_colour_search_without_features)
     ck_assert_int_eq (ct_tracker_new (&params, &rng, &tracker, NULL), CT_OK);
     float cx = 40, cy = 60;
     ct_rng noise;
-    start_disc (30, 50, &noise);
+    start_object (30, 50, &noise);
     for (int f = 0; f < 20; f++, cx += 4.0f)
       track_painted (paint_disc, cx, cy, &noise);
-    err[search] = disc_error (cx - 4.0f, cy);
+    err[search] = object_error (cx - 4.0f, cy);
     printf ("flickering disc, colour search %s: centre error %.2f px\n",
         search ? "always" : "off", err[search]);
   }
@@ -464,7 +464,7 @@ START_TEST (test_colour_search_across_edge)
 {
   float cx = 40, cy = 40;
   ct_rng noise;
-  start_disc (30, 30, &noise);
+  start_object (30, 30, &noise);
   for (int f = 0; f < 30; f++) {
     track_painted (paint_disc, cx, cy, &noise);
     if (cy > 5.0f)
@@ -472,7 +472,7 @@ START_TEST (test_colour_search_across_edge)
     else
       cx += 3.0f;
   }
-  float err = disc_error (cx - 3.0f, cy);
+  float err = object_error (cx - 3.0f, cy);
   printf ("disc along the top edge: centre error %.2f px\n", err);
   ck_assert_float_le (err, 3.0f);
 }
@@ -486,10 +486,10 @@ START_TEST (test_colour_search_offset)
 {
   float cx = 40, cy = 60;
   ct_rng noise;
-  start_disc (cx - 10, cy - 10, &noise);
+  start_object (cx - 10, cy - 10, &noise);
   for (int f = 0; f < 20; f++, cx += 3.0f)
     track_painted (paint_halves, cx, cy, &noise);
-  float err = disc_error (cx - 3.0f, cy);
+  float err = object_error (cx - 3.0f, cy);
   printf ("two-coloured square, colour search alone: centre error %.2f px\n",
       err);
   ck_assert_float_le (err, 1.5f);
