@@ -68,8 +68,10 @@ ct_target_measure_search_offset (ct_target *tg, const ct_observation *obs,
 {
   ct_box b = tg->box;
   tg->search_offset.x = tg->search_offset.y = 0.0f;
+  /* A first box the frame's edge cuts shows part of its target (a walker
+   * coming in), and the search's fixed point on it is that part's. */
   if (ctx->p->colour_search == CT_COLOUR_SEARCH_OFF
-      || !ct_box_inside (b, obs->width, obs->height))
+      || !ct_box_inside (tg->first, obs->width, obs->height))
     return;
   double rho0, rho;
   ct_box to = ct_mean_shift (obs->map, obs->frame, b, tg->model,

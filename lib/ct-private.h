@@ -717,8 +717,8 @@ void ct_target_search_box (ct_target *tg, const ct_observation *obs,
  * where mean shift settles from it towards tg->model, less the box, in its
  * width and height. Ning et al.'s weights keep the target's colours that
  * its ring lacks, and where those lie off the box's centre, the search's
- * fixed point lies off it too. (0, 0) without a search or for a box not
- * wholly in the frame. */
+ * fixed point lies off it too. (0, 0) without a search or for a first box
+ * (tg->first) not wholly in the frame. */
 void ct_target_measure_search_offset (ct_target *tg,
     const ct_observation *obs, ct_step_ctx *ctx);
 
