@@ -62,6 +62,32 @@ offset_box (ct_box b, ct_pt offset, float sign)
   return b;
 }
 
+/* Mean shift from start moved by off (offset_box), over its part inside
+ * the image: mean shift sees only the pixels inside, and the kernel of a
+ * box across the image's edge pulls it back in over them, so a target
+ * leaving the frame would stay at its edge. Returns where the whole box
+ * goes, moved by its part's shift, less off; *part is where the part went,
+ * and the rest is ct_mean_shift's. */
+static ct_box
+search_from (const ct_target *tg, const ct_observation *obs,
+    ct_step_ctx *ctx, ct_box start, ct_pt off, float reach,
+    double *rho_start, double *rho, float *start_hist, ct_box *part)
+{
+  start = offset_box (start, off, 1.0f);
+  bool clipped = !ct_box_inside (start, obs->width, obs->height);
+  ct_box b = clipped ? ct_box_clip (start, obs->width, obs->height) : start;
+  *part = ct_mean_shift (obs->map, obs->frame, b, tg->model,
+      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, rho_start, rho,
+      start_hist);
+  if (clipped) {
+    start.x += part->x - b.x;
+    start.y += part->y - b.y;
+  } else {
+    start = *part;
+  }
+  return offset_box (start, off, -1.0f);
+}
+
 void
 ct_target_measure_search_offset (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx)
@@ -74,33 +100,11 @@ ct_target_measure_search_offset (ct_target *tg, const ct_observation *obs,
       || !ct_box_inside (tg->first, obs->width, obs->height))
     return;
   double rho0, rho;
-  ct_box to = ct_mean_shift (obs->map, obs->frame, b, tg->model,
-      CT_MEAN_SHIFT_STEPS, fmaxf (b.w, b.h), ctx->box_scratch, &rho0, &rho,
-      NULL);
+  ct_pt none = { 0.0f, 0.0f };
+  ct_box part, to = search_from (tg, obs, ctx, b, none, fmaxf (b.w, b.h),
+      &rho0, &rho, NULL, &part);
   tg->search_offset.x = (to.x - b.x) / b.w;
   tg->search_offset.y = (to.y - b.y) / b.h;
-}
-
-/* Mean shift from start, over its part inside the image: mean shift sees
- * only the pixels inside, and the kernel of a box across the image's edge
- * pulls it back in over them, so a target leaving the frame would stay at
- * its edge. Returns where the whole box goes, moved by its part's shift;
- * *part is where the part went, and the rest is ct_mean_shift's. */
-static ct_box
-search_from (const ct_target *tg, const ct_observation *obs,
-    ct_step_ctx *ctx, ct_box start, float reach, double *rho_start,
-    double *rho, float *start_hist, ct_box *part)
-{
-  bool clipped = !ct_box_inside (start, obs->width, obs->height);
-  ct_box b = clipped ? ct_box_clip (start, obs->width, obs->height) : start;
-  *part = ct_mean_shift (obs->map, obs->frame, b, tg->model,
-      CT_MEAN_SHIFT_STEPS, reach, ctx->box_scratch, rho_start, rho,
-      start_hist);
-  if (!clipped)
-    return *part;
-  start.x += part->x - b.x;
-  start.y += part->y - b.y;
-  return start;
 }
 
 void
@@ -128,7 +132,8 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   const float *hist_s = ctx->box_scratch;
   ct_box s;
   bool held = followed >= CT_SEARCH_HELD;
-  bool beside = beside_another (ctx, in_view, (float) p->region_margin);
+  bool beside = !held
+      && beside_another (ctx, in_view, (float) p->region_margin);
   /* Where the search alone moves the box, its fixed point's offset from
    * the target (ct_target_measure_search_offset) is taken out: the search
    * starts from the box moved by it and the box goes to where it settles
@@ -136,8 +141,8 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * the first frame's offset of a small walker does not hold (PETS), the
    * search runs from the box itself (docs/parameters.md). */
   ct_pt off = held || beside ? (ct_pt) { 0.0f, 0.0f } : tg->search_offset;
-  ct_box to = offset_box (search_from (tg, obs, ctx, offset_box (b, off,
-              1.0f), reach, &rho0, &rho, hist_b, &s), off, -1.0f);
+  ct_box to = search_from (tg, obs, ctx, b, off, reach, &rho0, &rho, hist_b,
+      &s);
   tg->box_rho = rho0;
   /* A poor match where the box coasted, on a velocity its target may no
    * longer have (a bounce, a turn): mean shift's basin is about the box's
@@ -149,10 +154,10 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
       && (last.x != in_view.x || last.y != in_view.y)) {
     double rho_last0, rho_last;
     ct_box t_part;
-    ct_box t = search_from (tg, obs, ctx, offset_box (last, off, 1.0f),
-        reach, &rho_last0, &rho_last, NULL, &t_part);
+    ct_box t = search_from (tg, obs, ctx, last, off, reach, &rho_last0,
+        &rho_last, NULL, &t_part);
     if (rho_last > rho) {
-      to = offset_box (t, off, -1.0f);
+      to = t;
       s = t_part;
       rho = rho_last;
     } else {
