@@ -30,6 +30,7 @@ ct_ground_add (ct_ground *g, ct_box first, int width, int height)
   g->syy += y * y;
   g->syh += y * h;
   g->shh += h * h;
+  g->slog_aspect += log ((double) first.w / first.h);
   /* Fitted here, where the sums change (once a target), not for every
    * published box. */
   g->plane = ct_ground_fit (g, &g->slope, &g->intercept);
@@ -85,8 +86,14 @@ ct_ground_box (const ct_ground *g, ct_box box, ct_box first)
   /* Above the horizon the line says nothing. */
   if (!(at_first > 0.0 && here > 0.0))
     return box;
-  float k = (float) (first.h * here / at_first / box.h);
-  ct_box out = { 0, 0, box.w * k, box.h * k };
+  /* The width from the aspect of all the first boxes, not this one's: a
+   * first box shows its object in one pose (a walker mid-stride, or half
+   * in view as he comes in), and where a plane holds, the objects are of
+   * one kind (docs/parameters.md, "The first boxes' aspect in published
+   * boxes"). */
+  double tall = first.h * here / at_first;
+  ct_box out = { 0, 0, (float) (tall * exp (g->slog_aspect / g->n)),
+    (float) tall };
   out.x = c.x - out.w / 2;
   out.y = c.y - out.h / 2;
   return out;

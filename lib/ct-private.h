@@ -413,10 +413,10 @@ bool ct_prior_inside (const ct_pt *prev, const ct_pt *cur,
 
 /* ---- the ground plane (ct-ground.c) ---- */
 
-/* The sums of the first boxes' centre rows y and heights h, and the line
- * they give (ct_ground_fit), if any. */
+/* The sums of the first boxes' centre rows y, heights h and log aspects
+ * (width over height), and the line they give (ct_ground_fit), if any. */
 typedef struct {
-  double n, sy, sh, syy, syh, shh;
+  double n, sy, sh, syy, syh, shh, slog_aspect;
   bool plane;
   double slope, intercept;
 } ct_ground;
@@ -428,9 +428,9 @@ void ct_ground_add (ct_ground *g, ct_box first, int width, int height);
 /* The line h = slope y + intercept through the first boxes, when at least
  * three give a slope positive at the 5% level (one-sided t test). */
 bool ct_ground_fit (const ct_ground *g, double *slope, double *intercept);
-/* box, scaled about its centre to the height the line of the boxes added
- * so far gives there for the object whose first box was first; box itself
- * without a line. */
+/* A box about box's centre, as tall as the line of the boxes added so far
+ * gives there for the object whose first box was first, and as wide as
+ * the first boxes' mean aspect makes it; box itself without a line. */
 ct_box ct_ground_box (const ct_ground *g, ct_box box, ct_box first);
 
 /* ---- targets (ct-target.c) ---- */

@@ -1082,10 +1082,12 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * they stand in the image, beyond chance (a still camera looking down on
    * a ground plane, as surveillance cameras do; a one-sided t test at 5%),
    * a published box that no detection sizes takes the height that line
-   * gives at its centre, in the proportion of its own first box, and keeps
-   * its aspect: a walker who walks away keeps matching his box. Only the
-   * published boxes change; off, they are the tracker's own. A camera that
-   * tilts moves the horizon the line was fitted to: turn it off there.
+   * gives at its centre, in the proportion of its own first box, and the
+   * mean aspect of the first boxes: a walker who walks away keeps matching
+   * his box, and one first seen half in view or mid-stride is as wide as a
+   * walker. Only the published boxes change; off, they are the tracker's
+   * own. A camera that tilts moves the horizon the line was fitted to:
+   * turn it off there.
    */
   g_object_class_install_property (gobject_class, PROP_PERSPECTIVE,
       g_param_spec_boolean ("perspective", "Perspective",

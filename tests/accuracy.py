@@ -50,6 +50,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # (0.204). Then the surround model came to refuse shifts beside another
 # target too: ADL-Rundle-6's MOTA -0.063, 0.062, -0.063 and IDF1 0.394,
 # 0.464, 0.402 (-0.121 and 0.370), PETS's MOTA 0.388, 0.295, 0.281 (0.221).
+# PETS's were raised on 2026-12-25 (fourth stop), when published boxes
+# took the first boxes' mean aspect: MOTA 0.412, 0.472, 0.423 (0.336) and
+# IDF1 0.565, 0.675, 0.493 (0.472); over 24 seeds MOTA 0.337 -> 0.431,
+# every seed better.
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
     "otb_deer": 0.546, "otb_freeman1": 0.173, "otb_motorrolling": 0.094,
@@ -57,7 +61,7 @@ MIN_SUCCESS_AUC = {
     "vot_bag": 0.448,
 }
 MIN_MOT = {
-    "pets09_s2l1": {"mota": 0.221, "idf1": 0.441},
+    "pets09_s2l1": {"mota": 0.336, "idf1": 0.472},
     "mot15_adl_rundle6_part": {"mota": -0.121, "idf1": 0.370},
 }
 # The protocol "no initial boxes", cornertrackdetect starting the tracks

@@ -1151,12 +1151,13 @@ START_TEST (test_ground_plane)
 {
   /* Three first boxes on the line h = y / 3 give it; a box that meets the
    * frame's edge is left out; heights that do not grow downwards beyond
-   * chance give no line. */
+   * chance give no line. The three aspects, 0.8, 1.25 and 1, have the
+   * geometric mean 1. */
   ct_ground g;
   ct_ground_reset (&g);
   double a, b;
-  ct_box first[3] = { { 52, 50, 16, 20 }, { 144, 100, 32, 40 },
-    { 236, 150, 48, 60 } };
+  ct_box first[3] = { { 52, 50, 16, 20 }, { 135, 100, 50, 40 },
+    { 230, 150, 60, 60 } };
   ct_ground_add (&g, first[0], 320, 240);
   ct_ground_add (&g, first[1], 320, 240);
   ct_ground_add (&g, (ct_box) { 0, 150, 48, 60 }, 320, 240);
@@ -1166,8 +1167,10 @@ START_TEST (test_ground_plane)
   ck_assert_double_eq_tol (a, 1.0 / 3.0, 1e-9);
   ck_assert_double_eq_tol (b, 0.0, 1e-6);
   /* The first object, now centred on row 90, is half as tall again as at
-   * row 60, about its centre and in its own aspect. */
-  ct_box moved = { 50, 80, 20, 20 };
+   * row 60, about its centre, and in the first boxes' aspect rather than
+   * in its own (24 px wide) or in one that counts the box at the edge
+   * (28.4 px). */
+  ct_box moved = { 52, 80, 16, 20 };
   ct_box sized = ct_ground_box (&g, moved, first[0]);
   ck_assert_float_eq_tol (sized.h, 30.0f, 1e-3f);
   ck_assert_float_eq_tol (sized.w, 30.0f, 1e-3f);

@@ -183,11 +183,13 @@ typedef struct {
    * looking down on a ground plane, as in surveillance; a one-sided t test
    * at 5% on the line of height against centre row), a published box not
    * sized by a detection takes the height the line gives at its centre,
-   * in the proportion of its own first box, its aspect kept. Walkers that
-   * shrink as they walk away keep matching their boxes. The tracker's own
-   * box is unchanged. 0: published boxes are the tracker's. Single targets
-   * are never changed (docs/parameters.md, "Both models by default, and
-   * the ground plane"). */
+   * in the proportion of its own first box, and the mean aspect of the
+   * first boxes. Walkers that shrink as they walk away keep matching their
+   * boxes, and one who came in half in view or mid-stride gets a walker's
+   * width. The tracker's own box is unchanged. 0: published boxes are the
+   * tracker's. Single targets are never changed (docs/parameters.md, "Both
+   * models by default, and the ground plane", "The first boxes' aspect in
+   * published boxes"). */
   int perspective;
   /* Two tracks whose boxes overlap by more than this IoU are not both
    * seen: one has converged on the other's object, or stands behind it.
