@@ -622,6 +622,12 @@ bool ct_target_recover (ct_target *tg, const ct_observation *obs,
  * centre it accepts. */
 ct_box ct_recover_window (const ct_target *tg);
 
+/* Whether a tracked target of the n_slots in all has its box within
+ * margin px of tg's: a lost box there is that target's to hide or to have
+ * slid onto, and is not searched for. */
+bool ct_recover_beside_tracked (const ct_target *tg, const ct_target *all,
+    int n_slots, float margin);
+
 /* ---- association (ct-associate.c), the choice of eq. 5's branch ---- */
 
 /* A feature a corner may take: tracked, or detected this frame. */

@@ -166,17 +166,18 @@ render (float ox, float oy, bool shown, bool flat)
     }
 }
 
-/* The box of the one track after 12 frames before the jump and `after'
- * frames after it, with or without recovery; with `detector', a detector
- * that sees the object before the jump and nothing after it. The object is
- * hidden for the first `hidden' frames after the jump, over a flat
- * background then: one with texture gives the lost corners features to
- * settle on, and the target would be tracking again, on the background,
+/* The box of the object's track after 12 frames before the jump and
+ * `after' frames after it, with or without recovery; with `detector', a
+ * detector that sees the object before the jump and nothing after it. The
+ * object is hidden for the first `hidden' frames after the jump, over a
+ * flat background then: one with texture gives the lost corners features
+ * to settle on, and the target would be tracking again, on the background,
  * before the object is back. states, unless NULL, takes the track's state
- * in each frame from the jump's. */
+ * in each frame from the jump's. With `neighbour', a second target, on the
+ * background just below where the object jumps from, is tracked too. */
 static ct_box
 run_jump (int recovery, bool detector, int hidden, int after,
-    ct_track_state *state, ct_track_state *states)
+    ct_track_state *state, ct_track_state *states, bool neighbour)
 {
   ct_params p;
   ct_params_init (&p);
@@ -188,6 +189,11 @@ run_jump (int recovery, bool detector, int hidden, int after,
   ck_assert_int_eq (ct_tracker_new (&p, &rng, &t, NULL), CT_OK);
   ct_box first = { 40, 60, OW, OH };
   ck_assert_int_eq (ct_tracker_add_target (t, &first, 0, NULL, NULL), CT_OK);
+  ct_box above = { 40, 8, 80, 40 };
+  if (neighbour)
+    ck_assert_int_eq (ct_tracker_add_target (t, &above, 0, NULL, NULL),
+        CT_OK);
+  int n_tracks = neighbour ? 2 : 1;
   ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb, NULL, NULL }, { 3 * W, 0, 0 } };
   ct_gray_view g = { gray, W, H, W };
   for (int f = 0; f < 12 + after; f++) {
@@ -198,13 +204,15 @@ run_jump (int recovery, bool detector, int hidden, int after,
             n_seen, NULL), CT_OK);
     int n;
     const ct_track *tr = ct_tracker_get_tracks (t, &n);
-    ck_assert_int_eq (n, 1);
+    ck_assert_int_eq (n, n_tracks);
+    if (neighbour && f >= 12)
+      ck_assert_int_eq (tr[1].state, CT_TRACK_TRACKING);
     if (states != NULL && f >= 12)
       states[f - 12] = tr[0].state;
   }
   int n;
   const ct_track *tr = ct_tracker_get_tracks (t, &n);
-  ck_assert_int_eq (n, 1);
+  ck_assert_int_eq (n, n_tracks);
   ct_box b = tr[0].box;
   *state = tr[0].state;
   ct_tracker_free (t);
@@ -217,9 +225,9 @@ START_TEST (test_lost_target_found_again)
   float x = 190.0f + 11 + after, y = 60.0f + 11 + after;
   ct_box truth = { x, y, OW, OH };
   ct_track_state state;
-  ct_box off = run_jump (0, false, 0, after, &state, NULL);
+  ct_box off = run_jump (0, false, 0, after, &state, NULL, false);
   ck_assert_float_lt (ct_box_iou (off, truth), 0.1f);
-  ct_box on = run_jump (1, false, 0, after, &state, NULL);
+  ct_box on = run_jump (1, false, 0, after, &state, NULL, false);
   ck_assert_float_gt (ct_box_iou (on, truth), 0.7f);
   ck_assert_int_eq (state, CT_TRACK_TRACKING);
 }
@@ -231,7 +239,7 @@ found_after (int hidden)
 {
   enum { AFTER = 24 };
   ct_track_state states[AFTER], state;
-  run_jump (1, false, hidden, AFTER, &state, states);
+  run_jump (1, false, hidden, AFTER, &state, states, false);
   for (int f = 0; f < AFTER; f++)
     if (states[f] == CT_TRACK_TRACKING)
       return f;
@@ -259,9 +267,23 @@ START_TEST (test_missed_track_left_to_the_detector)
   int after = 8;
   ct_box truth = { 190.0f + 11 + after, 60.0f + 11 + after, OW, OH };
   ct_track_state state;
-  ct_box b = run_jump (1, true, 0, after, &state, NULL);
+  ct_box b = run_jump (1, true, 0, after, &state, NULL, false);
   ck_assert_float_lt (ct_box_iou (b, truth), 0.1f);
   ck_assert_int_eq (state, CT_TRACK_LOST);
+}
+END_TEST
+
+/* A lost box beside a tracked target is that target's to hide or to have
+ * slid onto: the keypoint search leaves it, and the object that jumped
+ * away is not found while its box stays there (its corners settle on the
+ * background instead). Alone, it is found (test_lost_target_found_again). */
+START_TEST (test_lost_beside_tracked_not_sought)
+{
+  int after = 8;
+  ct_box truth = { 190.0f + 11 + after, 60.0f + 11 + after, OW, OH };
+  ct_track_state state;
+  ct_box b = run_jump (1, false, 0, after, &state, NULL, true);
+  ck_assert_float_lt (ct_box_iou (b, truth), 0.1f);
 }
 END_TEST
 
@@ -371,6 +393,7 @@ recover_suite (void)
   tcase_add_test (tracker, test_lost_target_found_again);
   tcase_add_test (tracker, test_lost_target_sought_every_frame);
   tcase_add_test (tracker, test_missed_track_left_to_the_detector);
+  tcase_add_test (tracker, test_lost_beside_tracked_not_sought);
   tcase_add_test (tracker, test_orb_window_and_arguments);
   tcase_add_test (tracker, test_orb_wide_frame);
   suite_add_tcase (s, tracker);

@@ -121,9 +121,11 @@ typedef struct {
    * in CMT (Nebehay and Pflugfelder, CVPR 2015), within its width across
    * and its height up or down per frame lost of where it was last tracked;
    * a consensus whose box also matches the colour model by colour_hold
-   * moves it there and places its corners again. One lost target is sought a frame, in turn; a track
-   * its detector misses (ct_tracker_process_detections) is left to the
-   * detector. 0: a lost target coasts. Over eight seeds 1 lifts deer from
+   * moves it there and places its corners again. One lost target is
+   * sought a frame, in turn; not one whose box lies within region_margin
+   * of a tracked target's, which hides it or which it has slid onto; a
+   * track its detector misses (ct_tracker_process_detections) is left to
+   * the detector. 0: a lost target coasts. Over eight seeds 1 lifts deer from
    * 0.366 to 0.504 and changes no other sequence (docs/parameters.md). */
   int keypoint_recovery;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
@@ -211,7 +213,9 @@ typedef struct {
   /* Confidence at or above which a frame counts as confident. [0, 1]; 0.4 */
   double confident_threshold;
   /* New KLT features are searched only in target boxes grown by this margin,
-   * px, so that detection cost follows the targets. [0, 1000]; 16. */
+   * px, so that detection cost follows the targets; within it of another
+   * target's box, a box is beside that target (the colour search, the
+   * keypoint search). [0, 1000]; 16. */
   double region_margin;
   /* Detections (ct_tracker_process_detections), not in the paper. A new
    * track is tentative, and not published, until this many detections in
