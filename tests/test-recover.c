@@ -219,16 +219,24 @@ run_jump (int recovery, bool detector, int hidden, int after,
   return b;
 }
 
+/* run_jump's track 8 frames after the jump, never hidden: its IoU with
+ * the object. */
+static float
+iou_after_jump (int recovery, bool detector, bool neighbour,
+    ct_track_state *state)
+{
+  enum { AFTER = 8 };
+  ct_box truth = { 190.0f + 11 + AFTER, 60.0f + 11 + AFTER, OW, OH };
+  ct_box b = run_jump (recovery, detector, 0, AFTER, state, NULL,
+      neighbour);
+  return ct_box_iou (b, truth);
+}
+
 START_TEST (test_lost_target_found_again)
 {
-  int after = 8;
-  float x = 190.0f + 11 + after, y = 60.0f + 11 + after;
-  ct_box truth = { x, y, OW, OH };
   ct_track_state state;
-  ct_box off = run_jump (0, false, 0, after, &state, NULL, false);
-  ck_assert_float_lt (ct_box_iou (off, truth), 0.1f);
-  ct_box on = run_jump (1, false, 0, after, &state, NULL, false);
-  ck_assert_float_gt (ct_box_iou (on, truth), 0.7f);
+  ck_assert_float_lt (iou_after_jump (0, false, false, &state), 0.1f);
+  ck_assert_float_gt (iou_after_jump (1, false, false, &state), 0.7f);
   ck_assert_int_eq (state, CT_TRACK_TRACKING);
 }
 END_TEST
@@ -264,11 +272,8 @@ END_TEST
  * keypoint search leaves it where it was lost, and it stays lost. */
 START_TEST (test_missed_track_left_to_the_detector)
 {
-  int after = 8;
-  ct_box truth = { 190.0f + 11 + after, 60.0f + 11 + after, OW, OH };
   ct_track_state state;
-  ct_box b = run_jump (1, true, 0, after, &state, NULL, false);
-  ck_assert_float_lt (ct_box_iou (b, truth), 0.1f);
+  ck_assert_float_lt (iou_after_jump (1, true, false, &state), 0.1f);
   ck_assert_int_eq (state, CT_TRACK_LOST);
 }
 END_TEST
@@ -279,11 +284,8 @@ END_TEST
  * background instead). Alone, it is found (test_lost_target_found_again). */
 START_TEST (test_lost_beside_tracked_not_sought)
 {
-  int after = 8;
-  ct_box truth = { 190.0f + 11 + after, 60.0f + 11 + after, OW, OH };
   ct_track_state state;
-  ct_box b = run_jump (1, false, 0, after, &state, NULL, true);
-  ck_assert_float_lt (ct_box_iou (b, truth), 0.1f);
+  ck_assert_float_lt (iou_after_jump (1, false, true, &state), 0.1f);
 }
 END_TEST
 
