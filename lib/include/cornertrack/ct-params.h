@@ -125,8 +125,8 @@ typedef struct {
    * sought a frame, in turn; not one whose box lies within region_margin
    * of a tracked target's, which hides it or which it has slid onto; a
    * track its detector misses (ct_tracker_process_detections) is left to
-   * the detector. 0: a lost target coasts. Over eight seeds 1 lifts deer from
-   * 0.366 to 0.504 and changes no other sequence (docs/parameters.md). */
+   * the detector. 0: a lost target coasts. Over eight seeds 1 lifts deer
+   * from 0.366 to 0.504 and changes no other sequence (docs/parameters.md). */
   int keypoint_recovery;
   /* Resampling threshold (sec. 4.3) on the estimate's spread: the weighted
    * RMS distance, px, of the particles' corners from the estimate. Open in
