@@ -34,6 +34,7 @@ ct_ground_add (ct_ground *g, ct_box first, int width, int height)
   /* Fitted here, where the sums change (once a target), not for every
    * published box. */
   g->plane = ct_ground_fit (g, &g->slope, &g->intercept);
+  g->aspect = exp (g->slog_aspect / g->n);
 }
 
 /* Student's t at the one-sided 5% level, dof degrees of freedom: the table
@@ -92,8 +93,7 @@ ct_ground_box (const ct_ground *g, ct_box box, ct_box first)
    * one kind (docs/parameters.md, "The first boxes' aspect in published
    * boxes"). */
   double tall = first.h * here / at_first;
-  ct_box out = { 0, 0, (float) (tall * exp (g->slog_aspect / g->n)),
-    (float) tall };
+  ct_box out = { 0, 0, (float) (tall * g->aspect), (float) tall };
   out.x = c.x - out.w / 2;
   out.y = c.y - out.h / 2;
   return out;

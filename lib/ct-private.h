@@ -414,11 +414,12 @@ bool ct_prior_inside (const ct_pt *prev, const ct_pt *cur,
 /* ---- the ground plane (ct-ground.c) ---- */
 
 /* The sums of the first boxes' centre rows y, heights h and log aspects
- * (width over height), and the line they give (ct_ground_fit), if any. */
+ * (width over height), and what they give: the line (ct_ground_fit), if
+ * any, and the geometric mean aspect. */
 typedef struct {
   double n, sy, sh, syy, syh, shh, slog_aspect;
   bool plane;
-  double slope, intercept;
+  double slope, intercept, aspect;
 } ct_ground;
 
 void ct_ground_reset (ct_ground *g);
