@@ -44,6 +44,16 @@ ct_in_occlusion (const ct_step_ctx *ctx, float x, float y)
   return ct_in_boxes (ctx->occluders, ctx->n_occluders, x, y);
 }
 
+bool
+ct_beside_another (const ct_step_ctx *ctx, ct_box b, float margin)
+{
+  ct_box ring = ct_box_grow (b, margin);
+  for (int k = 0; k < ctx->n_occluders; k++)
+    if (ct_box_iou (ring, ctx->occluders[k]) > 0.0f)
+      return true;
+  return false;
+}
+
 int
 ct_occluders_reaching (ct_step_ctx *ctx, ct_box region)
 {

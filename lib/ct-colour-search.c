@@ -42,17 +42,6 @@ surround_allows (const ct_target *tg, const ct_observation *obs,
   return there >= ct_bhattacharyya (hist_b, tg->surround);
 }
 
-/* Whether another target's box reaches b's ring of margin px. */
-static bool
-beside_another (const ct_step_ctx *ctx, ct_box b, float margin)
-{
-  ct_box ring = ct_box_grow (b, margin);
-  for (int k = 0; k < ctx->n_occluders; k++)
-    if (ct_box_iou (ring, ctx->occluders[k]) > 0.0f)
-      return true;
-  return false;
-}
-
 /* b moved by sign times offset, in b's own width and height. */
 static ct_box
 offset_box (ct_box b, ct_pt offset, float sign)
@@ -133,7 +122,7 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
   ct_box s;
   bool held = followed >= CT_SEARCH_HELD;
   bool beside = !held
-      && beside_another (ctx, in_view, (float) p->region_margin);
+      && ct_beside_another (ctx, in_view, (float) p->region_margin);
   /* Where the search alone moves the box, its fixed point's offset from
    * the target (ct_target_measure_search_offset) is taken out: the search
    * starts from the box moved by it and the box goes to where it settles

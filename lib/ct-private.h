@@ -623,12 +623,6 @@ bool ct_target_recover (ct_target *tg, const ct_observation *obs,
  * centre it accepts. */
 ct_box ct_recover_window (const ct_target *tg);
 
-/* Whether a tracked target of the n_slots in all has its box within
- * margin px of tg's: a lost box there is that target's to hide or to have
- * slid onto, and is not searched for. */
-bool ct_recover_beside_tracked (const ct_target *tg, const ct_target *all,
-    int n_slots, float margin);
-
 /* ---- association (ct-associate.c), the choice of eq. 5's branch ---- */
 
 /* A feature a corner may take: tracked, or detected this frame. */
@@ -640,6 +634,12 @@ const ct_klt_feature *ct_find_feature (const ct_observation *obs,
 
 /* True when (x, y) lies in another target's box, an occlusion area O. */
 bool ct_in_occlusion (const ct_step_ctx *ctx, float x, float y);
+
+/* Whether another target's box (ctx->occluders) reaches b's ring of
+ * margin px: b is beside that target, the likeliest look-alike the colour
+ * search meets and what hides a lost box or took it over (the keypoint
+ * search). */
+bool ct_beside_another (const ct_step_ctx *ctx, ct_box b, float margin);
 
 /* Moves the occlusion areas that reach region to the front of
  * ctx->occluders and returns their count: a point of region lies in an

@@ -28,25 +28,6 @@ ct_recover_window (const ct_target *tg)
   return w;
 }
 
-/* Tracked: the duplicate test of ct_target_recover reads the same boxes. */
-static bool
-tracked_other (const ct_target *o, const ct_target *tg)
-{
-  return o != tg && o->phase == CT_TARGET_ACTIVE
-      && o->state != CT_TRACK_LOST;
-}
-
-bool
-ct_recover_beside_tracked (const ct_target *tg, const ct_target *all,
-    int n_slots, float margin)
-{
-  ct_box ring = ct_box_grow (tg->box, margin);
-  for (int j = 0; j < n_slots; j++)
-    if (tracked_other (&all[j], tg) && ct_box_iou (ring, all[j].box) > 0.0f)
-      return true;
-  return false;
-}
-
 bool
 ct_target_recover (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, const ct_keypoint *kps, int n, ct_recover_scratch *s,
@@ -70,7 +51,7 @@ ct_target_recover (ct_target *tg, const ct_observation *obs,
    * of the two again. */
   for (int j = 0; j < n_slots; j++) {
     const ct_target *o = &all[j];
-    if (tracked_other (o, tg)
+    if (o != tg && o->phase == CT_TARGET_ACTIVE && o->state != CT_TRACK_LOST
         && ct_box_iou (o->box, b) > ctx->p->duplicate_iou)
       return false;
   }

@@ -668,10 +668,10 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
  * sought a frame, in turn from the slot after the last one sought: ORB is
  * dear (about 9 ms over a whole 768x576 frame, more than the KLT pass), so
  * the search costs one window a frame however many targets are lost. A
- * lost box beside a tracked target is not sought: it is hidden by that
- * target or has slid onto it, and on PETS and ADL-Rundle-6, where 60-70%
+ * lost box beside another target (ct_beside_another, the colour search's
+ * test) is not sought: it is hidden by that target or has slid onto it, and on PETS and ADL-Rundle-6, where 60-70%
  * of the search's time went to such boxes, no search found its target
- * (docs/parameters.md, "Not beside a tracked target"). Runs after the
+ * (docs/parameters.md, "Not beside another target"). Runs after the
  * parallel steps, as it reads every target. */
 static ct_status
 recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
@@ -697,14 +697,14 @@ recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
     /* The search serves the tracks the tracker alone holds; a missed one
      * comes back by a detection, then re-identification. */
     if (tg->phase != CT_TARGET_ACTIVE || tg->state != CT_TRACK_LOST
-        || tg->keys.n_fg < 2 || ct_target_missed (tg)
-        || ct_recover_beside_tracked (tg, t->targets, nt,
-            (float) t->p.region_margin))
+        || tg->keys.n_fg < 2 || ct_target_missed (tg))
+      continue;
+    ct_step_ctx *ctx = context_for (t, i, &t->workers[0], true);
+    if (ct_beside_another (ctx, tg->box, (float) t->p.region_margin))
       continue;
     st = ct_orb_detect (t->orb, gray, ct_recover_window (tg), &kps, &n, err);
     if (st != CT_OK)
       return st;
-    ct_step_ctx *ctx = context_for (t, i, &t->workers[0], true);
     ct_target_recover (tg, obs, ctx, kps, n, &t->recover, t->targets, nt);
     t->search_from = (i + 1) % nt;
     break;

@@ -1144,7 +1144,7 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * its own width and height per frame lost around where it was last
    * tracked (one lost target a frame, in turn). Found, and matching its
    * colour model by colour-hold, its box moves there and its corners are
-   * placed again. A lost box within 16 px of a tracked target's is not
+   * placed again. A lost box within 16 px of another target's is not
    * sought: that target hides it or it has slid onto that target. A
    * track that the detections (#GstCornerTrack:detections) miss is left
    * to them.

@@ -278,7 +278,7 @@ START_TEST (test_missed_track_left_to_the_detector)
 }
 END_TEST
 
-/* A lost box beside a tracked target is that target's to hide or to have
+/* A lost box beside another target is that target's to hide or to have
  * slid onto: the keypoint search leaves it, and the object that jumped
  * away is not found while its box stays there (its corners settle on the
  * background instead). Alone, it is found (test_lost_target_found_again). */

@@ -123,7 +123,7 @@ typedef struct {
    * a consensus whose box also matches the colour model by colour_hold
    * moves it there and places its corners again. One lost target is
    * sought a frame, in turn; not one whose box lies within region_margin
-   * of a tracked target's, which hides it or which it has slid onto; a
+   * of another target's, which hides it or which it has slid onto; a
    * track its detector misses (ct_tracker_process_detections) is left to
    * the detector. 0: a lost target coasts. Over eight seeds 1 lifts deer
    * from 0.366 to 0.504 and changes no other sequence (docs/parameters.md). */
