@@ -771,7 +771,13 @@ process_frame (ct_tracker *t, const ct_frame *colour,
   if (t->orb != NULL && (st = recover (t, &obs, gray, err)) != CT_OK)
     return st;
   suppress_duplicates (t);
-  for (int i = 0; i < t->p.max_targets; i++) {
+  /* A long-lost target is dropped so that it cannot come back on another
+   * target's object. A target alone in the tracker has none to come back
+   * on: it is kept, reported lost with its box, and the keypoint search
+   * can find it again (docs/parameters.md, "Keeping a lost target instead
+   * of dropping it"). */
+  bool alone = ct_tracker_n_targets (t) == 1;
+  for (int i = 0; i < t->p.max_targets && !alone; i++) {
     ct_target *tg = &t->targets[i];
     if (tg->phase == CT_TARGET_ACTIVE && tg->state == CT_TRACK_LOST
         && tg->lost_streak > t->p.lost_timeout)

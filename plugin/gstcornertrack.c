@@ -34,7 +34,8 @@
  * #GstCornerTrack:detections names (`cornertrackdetect` or `facedetect`
  * upstream drives the tracker, and corrects it).
  * A track runs until it is lost for #GstCornerTrack:lost-timeout frames,
- * then #GstCornerTrack::target-dropped announces it.
+ * then #GstCornerTrack::target-dropped announces it; a track alone in the
+ * element is kept, reported lost, until it is found again.
  *
  * A box must be 1x1 px at least, within +-2^24 px, and overlap the frame
  * (a box given before the first caps is checked when they arrive). Boxes
@@ -1169,12 +1170,14 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
   /**
    * GstCornerTrack:lost-timeout:
    *
-   * Consecutive lost frames after which a track is dropped.
+   * Consecutive lost frames after which a track is dropped. A track alone
+   * in the element is kept, reported lost, until it is found again or
+   * removed: there is no other target it could come back on.
    */
   g_object_class_install_property (gobject_class, PROP_LOST_TIMEOUT,
       tracker_pspec (PROP_LOST_TIMEOUT, "lost-timeout", "Lost timeout",
-          "Frames a track may stay lost before it is dropped "
-          "(applies at start)"));
+          "Frames a track may stay lost before it is dropped, unless it is "
+          "the only one (applies at start)"));
   /**
    * GstCornerTrack:max-features:
    *

@@ -54,10 +54,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # took the first boxes' mean aspect: MOTA 0.412, 0.472, 0.423 (0.336) and
 # IDF1 0.565, 0.675, 0.493 (0.472); over 24 seeds MOTA 0.337 -> 0.431,
 # every seed better.
+# Suv's and freeman1's were raised on 2026-12-25 (fifth stop), when a
+# target alone in the tracker came to be kept while lost instead of
+# dropped (suv 0.449, 0.493, 0.425; freeman1 0.251, 0.249, 0.250; over 24
+# seeds suv 0.328 -> 0.439 and freeman1 0.229 -> 0.252).
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
-    "otb_deer": 0.546, "otb_freeman1": 0.173, "otb_motorrolling": 0.094,
-    "otb_subway": 0.475, "otb_suv": 0.266, "vot2015_ball1": 0.733,
+    "otb_deer": 0.546, "otb_freeman1": 0.200, "otb_motorrolling": 0.094,
+    "otb_subway": 0.475, "otb_suv": 0.406, "vot2015_ball1": 0.733,
     "vot_bag": 0.448,
 }
 MIN_MOT = {

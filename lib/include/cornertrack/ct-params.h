@@ -207,8 +207,9 @@ typedef struct {
   /* A target is lost when fewer than this fraction of its visible corners
    * follow a tracked feature. [0, 1]; 0.25. */
   double lost_fraction;
-  /* A lost target is dropped after this many consecutive lost frames.
-   * 0..100000; 25 (1 s at 25 fps). */
+  /* A lost target is dropped after this many consecutive lost frames,
+   * unless it is the tracker's only target (it is then kept, reported
+   * lost). 0..100000; 25 (1 s at 25 fps). */
   int lost_timeout;
   /* Confidence at or above which a frame counts as confident. [0, 1]; 0.4 */
   double confident_threshold;

@@ -46,9 +46,9 @@ typedef enum {
   CT_TRACK_TRACKING,
   CT_TRACK_OCCLUDED, /* half or more of the corners lie in other targets */
   CT_TRACK_LOST      /* too few corners follow features, or the box left the
-                      * image; dropped after lost_timeout such frames. With
-                      * detections, also while the last detection frame
-                      * matched it to none */
+                      * image; dropped after lost_timeout such frames unless
+                      * it is the only target. With detections, also while
+                      * the last detection frame matched it to none */
 } ct_track_state;
 
 typedef struct {
