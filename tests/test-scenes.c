@@ -127,25 +127,31 @@ START_TEST (test_crossing)
 }
 END_TEST
 
-START_TEST (test_leaves_frame)
+/* An object that leaves the frame at frame 34 ((352 - 250) / 3), with
+ * lost_timeout 10; with_other adds a second object that stays in view, far
+ * from the first's path. r holds both objects' results. */
+static void
+run_leaving (bool with_other, const char *label, scene_result *r)
 {
-  /* The second object stays in view, far from the first's path, so the
-   * tracker is not alone and drops what it has lost. */
   scene_object o[2] = { { 250, 140, 3.0f, 0.0f, 50, 40, 1.0f, 0.0f, 31 },
     { 60, 220, 0.0f, 0.0f, 50, 40, 1.0f, 0.0f, 32 } };
-  scene *s = scene_of (352, 288, 3, o, 2);
+  scene *s = scene_of (352, 288, 3, o, with_other ? 2 : 1);
   ct_params p = defaults ();
   p.lost_timeout = 10;
-  scene_result r[2];
   ck_assert_int_eq (scene_run (s, &p, 1, 90, r, NULL, NULL), 0);
-  printf ("leaving: lost at %d, dropped at %d\n", r[0].first_lost,
-      r[0].dropped_at);
-  /* The centre crosses the border at frame (352 - 250) / 3 = 34. */
+  printf ("%s: lost at %d, dropped at %d, listed %d/90\n", label,
+      r[0].first_lost, r[0].dropped_at, r[0].frames_listed);
   ck_assert_int_ge (r[0].first_lost, 25);
   ck_assert_int_le (r[0].first_lost, 40);
-  ck_assert_int_eq (r[0].dropped_at, r[0].first_lost + p.lost_timeout);
-  ck_assert_int_eq (r[1].dropped_at, -1);
   scene_free (s);
+}
+
+START_TEST (test_leaves_frame)
+{
+  scene_result r[2];
+  run_leaving (true, "leaving", r);
+  ck_assert_int_eq (r[0].dropped_at, r[0].first_lost + 10);
+  ck_assert_int_eq (r[1].dropped_at, -1);
 }
 END_TEST
 
@@ -153,20 +159,11 @@ START_TEST (test_leaves_frame_alone)
 {
   /* A target alone in the tracker has no other to come back on: it is
    * kept, and reported lost, however long it stays lost. */
-  scene_object o = { 250, 140, 3.0f, 0.0f, 50, 40, 1.0f, 0.0f, 31 };
-  scene *s = scene_of (352, 288, 3, &o, 1);
-  ct_params p = defaults ();
-  p.lost_timeout = 10;
   scene_result r[1];
-  ck_assert_int_eq (scene_run (s, &p, 1, 90, r, NULL, NULL), 0);
-  printf ("leaving alone: lost at %d, dropped at %d, listed %d/90\n",
-      r[0].first_lost, r[0].dropped_at, r[0].frames_listed);
-  ck_assert_int_ge (r[0].first_lost, 25);
-  ck_assert_int_le (r[0].first_lost, 40);
+  run_leaving (false, "leaving alone", r);
   ck_assert_int_eq (r[0].dropped_at, -1);
   ck_assert_int_eq (r[0].frames_listed, 90);
   ck_assert_int_eq (r[0].final_state, CT_TRACK_LOST);
-  scene_free (s);
 }
 END_TEST
 
