@@ -79,14 +79,14 @@ search_from (const ct_target *tg, const ct_observation *obs,
 
 void
 ct_target_measure_search_offset (ct_target *tg, const ct_observation *obs,
-    ct_step_ctx *ctx)
+    ct_step_ctx *ctx, ct_box whole)
 {
   ct_box b = tg->box;
   tg->search_offset.x = tg->search_offset.y = 0.0f;
-  /* A first box the frame's edge cuts shows part of its target (a walker
+  /* A box the frame's edge cuts shows part of its target (a walker
    * coming in), and the search's fixed point on it is that part's. */
   if (ctx->p->colour_search == CT_COLOUR_SEARCH_OFF
-      || !ct_box_inside (tg->first, obs->width, obs->height))
+      || !ct_box_inside (whole, obs->width, obs->height))
     return;
   double rho0, rho;
   ct_pt none = { 0.0f, 0.0f };

@@ -720,14 +720,15 @@ int ct_target_follow_box (ct_target *tg, const ct_params *p, ct_pt camera);
 void ct_target_search_box (ct_target *tg, const ct_observation *obs,
     ct_step_ctx *ctx, ct_box last, int followed);
 
-/* Sets tg->search_offset on its first frame, where tg->box is the truth:
- * where mean shift settles from it towards tg->model, less the box, in its
- * width and height. Ning et al.'s weights keep the target's colours that
- * its ring lacks, and where those lie off the box's centre, the search's
- * fixed point lies off it too. (0, 0) without a search or for a first box
- * (tg->first) not wholly in the frame. */
+/* Sets tg->search_offset where tg->box is the truth (its first frame, or
+ * where the keypoint search placed it): where mean shift settles from it
+ * towards tg->model, less the box, in its width and height. Ning et al.'s
+ * weights keep the target's colours that its ring lacks, and where those
+ * lie off the box's centre, the search's fixed point lies off it too.
+ * (0, 0) without a search or when whole, the box before clipping, is not
+ * wholly in the frame. */
 void ct_target_measure_search_offset (ct_target *tg,
-    const ct_observation *obs, ct_step_ctx *ctx);
+    const ct_observation *obs, ct_step_ctx *ctx, ct_box whole);
 
 /* Blends the box's current colour into tg->model by
  * ct_params.model_update, after the step has set tg->state and

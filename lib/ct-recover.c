@@ -55,6 +55,7 @@ ct_target_recover (ct_target *tg, const ct_observation *obs,
         && ct_box_iou (o->box, b) > ctx->p->duplicate_iou)
       return false;
   }
+  ct_box whole = b;
   b = ct_box_clip (b, obs->width, obs->height);
   /* Its colour must agree as well: keypoints alone mistake a look-alike
    * for the target where the first box held few of them. */
@@ -63,6 +64,11 @@ ct_target_recover (ct_target *tg, const ct_observation *obs,
   if (!(rho >= ctx->p->colour_hold))
     return false;
   ct_target_start_at (tg, obs, ctx, b);
+  /* The search's offset from its target is measured again here, as on the
+   * first frame: the keypoints, not the search, placed the box, and the
+   * first frame's offset, of a target seen then in another pose, pulled a
+   * box they had placed well off its target in the next frame. */
+  ct_target_measure_search_offset (tg, obs, ctx, whole);
   tg->box_rho = rho;
   return true;
 }

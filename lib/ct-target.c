@@ -170,7 +170,7 @@ ct_target_init (ct_target *tg, const ct_observation *obs, ct_step_ctx *ctx)
   ct_binmap_fill_box (obs->map, obs->frame, ct_box_grow (box, m));
   ct_box_models (obs->map, box, m, ctx->p->colour_model, tg->model,
       tg->surround, ctx->box_scratch);
-  ct_target_measure_search_offset (tg, obs, ctx);
+  ct_target_measure_search_offset (tg, obs, ctx, tg->first);
   tg->box_rho = -1.0;
   tg->phase = CT_TARGET_ACTIVE;
 }

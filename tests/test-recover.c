@@ -289,6 +289,74 @@ START_TEST (test_lost_beside_tracked_not_sought)
 }
 END_TEST
 
+/* An object colour alone can move (its luma is fresh noise in every frame
+ * but two, so KLT follows nothing), red left and blue right on a red
+ * background with gray stripes: the background weights keep the blue
+ * half, and the search's first-frame offset is a fifth of a width right.
+ * It jumps out of the search's reach and stands still, seen the other way
+ * round (blue left), so that the search now settles left of its centre;
+ * its texture shows in the luma on the first frame and on the frame it is
+ * found again in, where the keypoint search finds it. The centre error 5
+ * frames after that. */
+static float
+error_after_recovery (void)
+{
+  ct_params p;
+  ct_params_init (&p);
+  ct_rng rng, noise;
+  ct_rng_seed (&rng, 1);
+  ct_rng_seed (&noise, 9);
+  ct_tracker *t;
+  ck_assert_int_eq (ct_tracker_new (&p, &rng, &t, NULL), CT_OK);
+  float cx = 70, cy = 85;
+  ct_box first = { cx - OW / 2, cy - OH / 2, OW, OH };
+  ck_assert_int_eq (ct_tracker_add_target (t, &first, 0, NULL, NULL), CT_OK);
+  ct_frame fr = { CT_FORMAT_RGB, W, H, { rgb, NULL, NULL }, { 3 * W, 0, 0 } };
+  ct_gray_view g = { gray, W, H, W };
+  enum { JUMP = 6, BACK = 9, LAST = 14 };
+  for (int f = 0; f <= LAST; f++) {
+    if (f == JUMP) {
+      cx = 250;
+      cy = 190;
+    } else if (f > 0 && f < JUMP) {
+      cx += 2;
+    }
+    bool textured = f == 0 || f == BACK;
+    for (int y = 0; y < H; y++)
+      for (int x = 0; x < W; x++) {
+        float u = x + 0.5f - (cx - OW / 2), v = y + 0.5f - (cy - OH / 2);
+        bool in = u >= 0 && u < OW && v >= 0 && v < OH;
+        bool blue = in && (f >= JUMP ? u < OW / 2 : u >= OW / 2);
+        bool stripe = !in && x % 8 == 0;
+        uint8_t *c = &rgb[3 * (y * W + x)];
+        c[0] = stripe ? 110 : blue ? 40 : 200;
+        c[1] = stripe ? 110 : 40;
+        c[2] = stripe ? 110 : blue ? 200 : 40;
+        gray[y * W + x] = !textured ? (uint8_t) ct_rng_below (&noise, 256)
+            : in ? (uint8_t) (40 + 200 * blocks (u, v)) : 128;
+      }
+    ck_assert_int_eq (ct_tracker_process (t, &fr, &g, NULL), CT_OK);
+  }
+  int n;
+  const ct_track *tr = ct_tracker_get_tracks (t, &n);
+  ck_assert_int_eq (n, 1);
+  float ex = tr[0].box.x + tr[0].box.w / 2 - cx;
+  float ey = tr[0].box.y + tr[0].box.h / 2 - cy;
+  printf ("found again the other way round: centre error %.2f px, state %d\n",
+      hypotf (ex, ey), tr[0].state);
+  ct_tracker_free (t);
+  return hypotf (ex, ey);
+}
+
+/* Where the keypoints placed the box, the search's offset is measured
+ * again: the first frame's would carry the box two fifths of a width off
+ * the object (25 px). */
+START_TEST (test_search_offset_measured_where_found)
+{
+  ck_assert_float_le (error_after_recovery (), 3.0f);
+}
+END_TEST
+
 START_TEST (test_orb_window_and_arguments)
 {
   ct_orb *orb;
@@ -396,6 +464,7 @@ recover_suite (void)
   tcase_add_test (tracker, test_lost_target_sought_every_frame);
   tcase_add_test (tracker, test_missed_track_left_to_the_detector);
   tcase_add_test (tracker, test_lost_beside_tracked_not_sought);
+  tcase_add_test (tracker, test_search_offset_measured_where_found);
   tcase_add_test (tracker, test_orb_window_and_arguments);
   tcase_add_test (tracker, test_orb_wide_frame);
   suite_add_tcase (s, tracker);
