@@ -669,10 +669,11 @@ ct_tracker_process_detections (ct_tracker *t, const ct_frame *colour,
  * dear (about 9 ms over a whole 768x576 frame, more than the KLT pass), so
  * the search costs one window a frame however many targets are lost. A
  * lost box beside another target (ct_beside_another, the colour search's
- * test) is not sought: it is hidden by that target or has slid onto it, and on PETS and ADL-Rundle-6, where 60-70%
- * of the search's time went to such boxes, no search found its target
- * (docs/parameters.md, "Not beside another target"). Runs after the
- * parallel steps, as it reads every target. */
+ * test) is not sought: it is hidden by that target or has slid onto it,
+ * and on PETS and ADL-Rundle-6, where 60-70% of the search's time went to
+ * such boxes, no search found its target (docs/parameters.md, "Not beside
+ * another target"). Runs after the parallel steps, as it reads every
+ * target. */
 static ct_status
 recover (ct_tracker *t, const ct_observation *obs, const ct_gray_view *gray,
     ct_error *err)

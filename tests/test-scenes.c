@@ -128,8 +128,10 @@ START_TEST (test_crossing)
 END_TEST
 
 /* An object that leaves the frame at frame 34 ((352 - 250) / 3), with
- * lost_timeout 10; with_other adds a second object that stays in view, far
- * from the first's path. r holds both objects' results. */
+ * lost_timeout LEAVING_TIMEOUT; with_other adds a second object that stays
+ * in view, far from the first's path. r holds both objects' results. */
+enum { LEAVING_TIMEOUT = 10 };
+
 static void
 run_leaving (bool with_other, const char *label, scene_result *r)
 {
@@ -137,7 +139,7 @@ run_leaving (bool with_other, const char *label, scene_result *r)
     { 60, 220, 0.0f, 0.0f, 50, 40, 1.0f, 0.0f, 32 } };
   scene *s = scene_of (352, 288, 3, o, with_other ? 2 : 1);
   ct_params p = defaults ();
-  p.lost_timeout = 10;
+  p.lost_timeout = LEAVING_TIMEOUT;
   ck_assert_int_eq (scene_run (s, &p, 1, 90, r, NULL, NULL), 0);
   printf ("%s: lost at %d, dropped at %d, listed %d/90\n", label,
       r[0].first_lost, r[0].dropped_at, r[0].frames_listed);
@@ -150,7 +152,7 @@ START_TEST (test_leaves_frame)
 {
   scene_result r[2];
   run_leaving (true, "leaving", r);
-  ck_assert_int_eq (r[0].dropped_at, r[0].first_lost + 10);
+  ck_assert_int_eq (r[0].dropped_at, r[0].first_lost + LEAVING_TIMEOUT);
   ck_assert_int_eq (r[1].dropped_at, -1);
 }
 END_TEST
