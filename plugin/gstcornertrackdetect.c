@@ -25,7 +25,8 @@
  * between #GstCornerTrackDetect:min-area and #GstCornerTrackDetect:max-area
  * and they fill at least #GstCornerTrackDetect:min-fill of their box. A
  * component that holds objects side by side is cut between them
- * (#GstCornerTrackDetect:split-valley). The
+ * (#GstCornerTrackDetect:split-valley); pieces stacked one above another
+ * can be merged first (#GstCornerTrackDetect:stack-gap). The
  * model learns for about #GstCornerTrackDetect:history frames before an
  * object that stops becomes background. A moving camera moves the whole
  * background: use `cornertrack auto-init` there instead.
@@ -76,6 +77,7 @@ enum
   PROP_MIN_FILL,
   PROP_DOWNSCALE,
   PROP_SPLIT_VALLEY,
+  PROP_STACK_GAP,
   PROP_ROI_TYPE,
   PROP_POST_MESSAGES,
   PROP_INTERVAL,
@@ -273,6 +275,9 @@ gst_corner_track_detect_set_property (GObject * object, guint prop_id,
     case PROP_SPLIT_VALLEY:
       p->split_valley = g_value_get_double (value);
       break;
+    case PROP_STACK_GAP:
+      p->stack_gap = g_value_get_double (value);
+      break;
     case PROP_ROI_TYPE:
     {
       const gchar *type = g_value_get_string (value);
@@ -333,6 +338,9 @@ gst_corner_track_detect_get_property (GObject * object, guint prop_id,
       break;
     case PROP_SPLIT_VALLEY:
       g_value_set_double (value, p->split_valley);
+      break;
+    case PROP_STACK_GAP:
+      g_value_set_double (value, p->stack_gap);
       break;
     case PROP_ROI_TYPE:
       g_value_set_string (value, g_quark_to_string (self->roi_type));
@@ -487,6 +495,24 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
           "Share of the lower peak below which a blob's column profile is cut "
           "between objects side by side; 0: never", 0.0, 1.0,
           def.split_valley, DETECT_FLAGS));
+  /**
+   * GstCornerTrackDetect:stack-gap:
+   *
+   * A walker whose shirt matches the background comes out as pieces one
+   * above another (a head, the legs). Two pieces whose columns overlap by
+   * half the narrower one's width, and whose rows lie less than this many
+   * times the shorter one's height apart, are merged into one object
+   * before the split. 0 merges nothing. Off by default: it also merges a
+   * near person with a far one seen just above him. On ADL-Rundle-6's
+   * eye-level camera, 1 lifts the tracks started from 0.16 to 0.28 IDF1;
+   * on PETS 2009, which looks down on its walkers, it costs 0.06 IDF1
+   * (docs/parameters.md, "Pieces stacked one above another").
+   */
+  g_object_class_install_property (gobject_class, PROP_STACK_GAP,
+      g_param_spec_double ("stack-gap", "Stack gap",
+          "Pieces one above another less than this many times the shorter "
+          "one's height apart are merged into one object; 0: never",
+          0.0, 10.0, def.stack_gap, DETECT_FLAGS));
   /**
    * GstCornerTrackDetect:roi-type:
    *

@@ -247,6 +247,7 @@ GST_START_TEST (test_properties)
     {"learning-rate", -2}, {"min-area", 0}, {"max-area", 0},
     {"min-fill", -0.5}, {"min-fill", 1.5}, {"downscale", 0},
     {"downscale", 9}, {"split-valley", -0.1}, {"split-valley", 1.5},
+    {"stack-gap", -0.5}, {"stack-gap", 11},
     {"interval", 0}, {"interval", 1001},
   };
   for (guint i = 0; i < G_N_ELEMENTS (bad); i++) {

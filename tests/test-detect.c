@@ -193,6 +193,50 @@ START_TEST (test_side_by_side_are_split)
 }
 END_TEST
 
+/* A walker whose middle matches the background: a torso of 24x30 and legs
+ * of 24x28, 14 px apart, more than the closing bridges; and two squares
+ * in the same columns, 100 px apart. The objects found with stack_gap. */
+static int
+stacked_pieces (double stack_gap)
+{
+  ct_detect_params p;
+  ct_detect_params_init (&p);
+  p.stack_gap = stack_gap;
+  ct_detector *d = NULL;
+  ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
+  for (int f = 0; f < 60; f++) {
+    render (0, 0, 0);
+    process (d);
+  }
+  render (0, 0, 0);
+  paint (60, 40, 24, 30);
+  paint (62, 84, 20, 28);
+  paint (200, 20, 30, 30);
+  paint (200, 150, 30, 30);
+  int n = process (d);
+  const ct_detection *o = ct_detector_objects (d, &n);
+  ct_box walker = { 60, 40, 24, 72 }, top = { 200, 20, 30, 30 },
+      bottom = { 200, 150, 30, 30 };
+  int whole = 0, squares = 0;
+  for (int i = 0; i < n; i++) {
+    whole += ct_box_iou (o[i].box, walker) >= 0.9f;
+    squares += ct_box_iou (o[i].box, top) >= 0.9f
+        || ct_box_iou (o[i].box, bottom) >= 0.9f;
+  }
+  ct_detector_free (d);
+  ck_assert_int_eq (squares, 2);
+  return n * 10 + whole;
+}
+
+START_TEST (test_stacked_pieces_are_merged)
+{
+  /* 0: the torso, the legs and the squares, four objects. 1: the walker
+   * whole, and the squares, too far apart to be one, as they are. */
+  ck_assert_int_eq (stacked_pieces (0.0), 40);
+  ck_assert_int_eq (stacked_pieces (1.0), 31);
+}
+END_TEST
+
 START_TEST (test_bad_params_and_input)
 {
   ct_detect_params p;
@@ -221,6 +265,11 @@ START_TEST (test_bad_params_and_input)
   bad.split_valley = -0.1;
   ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
   bad.split_valley = 1.5;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad = p;
+  bad.stack_gap = -0.5;
+  ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
+  bad.stack_gap = 11.0;
   ck_assert_int_eq (ct_detect_params_validate (&bad, NULL), CT_ERR_INVALID);
   ck_assert_ptr_null (d);
   ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
@@ -307,6 +356,7 @@ detect_suite (void)
   tcase_add_test (tc, test_static_scene_has_no_objects);
   tcase_add_test (tc, test_small_and_thin_objects_are_dropped);
   tcase_add_test (tc, test_side_by_side_are_split);
+  tcase_add_test (tc, test_stacked_pieces_are_merged);
   tcase_add_test (tc, test_colour_formats_agree);
   tcase_add_test (tc, test_bad_params_and_input);
   suite_add_tcase (s, tc);

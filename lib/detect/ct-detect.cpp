@@ -24,6 +24,7 @@ struct ct_detector {
       close_kernel;
   std::vector<ct_detection> objects;
   std::vector<ct_blob_part> parts;
+  std::vector<ct_blob> blobs;
   ct_groups_scratch groups;
 };
 
@@ -39,6 +40,7 @@ ct_detect_params_init (ct_detect_params *p)
   p->min_fill = 0.2;
   p->downscale = 1;
   p->split_valley = 0.6;
+  p->stack_gap = 0.0;
 }
 
 extern "C" ct_status
@@ -74,6 +76,9 @@ ct_detect_params_validate (const ct_detect_params *p, ct_error *err)
   if (!(p->split_valley >= 0.0 && p->split_valley <= 1.0))
     return ct_error_set (err, CT_ERR_INVALID,
         "detect: split_valley %g not in [0, 1]", p->split_valley);
+  if (!(p->stack_gap >= 0.0 && p->stack_gap <= 10.0))
+    return ct_error_set (err, CT_ERR_INVALID,
+        "detect: stack_gap %g not in [0, 10]", p->stack_gap);
   return CT_OK;
 }
 
@@ -190,8 +195,9 @@ add_object (ct_detector *d, const cv::Rect &r, int cells)
   d->objects.push_back (o);
 }
 
-/* The mask's connected components that pass the size and fill filters,
- * each split where it holds objects side by side, largest first. */
+/* The mask's connected components, those stacked one above another
+ * merged, that pass the size and fill filters, each split where it holds
+ * objects side by side, largest first. */
 static void
 collect (ct_detector *d)
 {
@@ -199,18 +205,14 @@ collect (ct_detector *d)
   int n = cv::connectedComponentsWithStats (d->mask, d->labels, d->stats,
       d->centroids, 8, CV_32S);
   d->objects.clear ();
-  for (int i = 1; i < n; i++) {
-    int cells = d->stats.at<int> (i, cv::CC_STAT_AREA);
-    cv::Rect r (d->stats.at<int> (i, cv::CC_STAT_LEFT),
-        d->stats.at<int> (i, cv::CC_STAT_TOP),
-        d->stats.at<int> (i, cv::CC_STAT_WIDTH),
-        d->stats.at<int> (i, cv::CC_STAT_HEIGHT));
-    if (frame_area (d, cells) < 0.0
-        || cells < p.min_fill * (double) r.area ())
+  ct_stack_blobs (d->labels, d->stats, n, p.stack_gap, d->groups, d->blobs);
+  for (const ct_blob &b : d->blobs) {
+    if (frame_area (d, b.cells) < 0.0
+        || b.cells < p.min_fill * (double) b.box.area ())
       continue;
     d->parts.clear ();
-    ct_split_blob (d->labels, i, r, cells, p.split_valley, d->groups,
-        d->parts);
+    ct_split_blob (d->labels, b.label, b.box, b.cells, p.split_valley,
+        d->groups, d->parts);
     for (const ct_blob_part &part : d->parts)
       add_object (d, part.box, part.cells);
   }

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 /* No piece narrower than this many columns: a cut nearer the edge parts
  * an arm or a leg from its body. */
 #define MIN_PIECE 3
@@ -124,5 +126,88 @@ ct_split_blob (const cv::Mat &labels, int label, const cv::Rect &box,
      * right. */
     s.ranges.emplace_back (cut, b);
     s.ranges.emplace_back (a, cut);
+  }
+}
+
+static cv::Rect
+component_box (const cv::Mat &stats, int i)
+{
+  return cv::Rect (stats.at<int> (i, cv::CC_STAT_LEFT),
+      stats.at<int> (i, cv::CC_STAT_TOP),
+      stats.at<int> (i, cv::CC_STAT_WIDTH),
+      stats.at<int> (i, cv::CC_STAT_HEIGHT));
+}
+
+static int
+root_of (std::vector<int> &parent, int i)
+{
+  while (parent[i] != i)
+    i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+static bool
+stacked (const cv::Rect &a, const cv::Rect &b, double gap)
+{
+  int overlap = std::min (a.x + a.width, b.x + b.width) - std::max (a.x, b.x);
+  if (2 * overlap < std::min (a.width, b.width))
+    return false;
+  int apart = std::max (a.y, b.y) - std::min (a.y + a.height, b.y + b.height);
+  return apart < gap * std::min (a.height, b.height);
+}
+
+void
+ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n, double gap,
+    ct_groups_scratch &s, std::vector<ct_blob> &blobs)
+{
+  blobs.clear ();
+  s.parent.resize ((size_t) std::max (n, 1));
+  s.order.clear ();
+  for (int i = 1; i < n; i++) {
+    s.parent[i] = i;
+    s.order.push_back (i);
+  }
+  if (gap > 0.0) {
+    /* By left edge, so that each component meets only those that begin
+     * within its columns. */
+    std::sort (s.order.begin (), s.order.end (), [&] (int a, int b) {
+          return stats.at<int> (a, cv::CC_STAT_LEFT)
+              < stats.at<int> (b, cv::CC_STAT_LEFT);
+        });
+    for (size_t k = 0; k < s.order.size (); k++) {
+      cv::Rect a = component_box (stats, s.order[k]);
+      for (size_t j = k + 1; j < s.order.size (); j++) {
+        cv::Rect b = component_box (stats, s.order[j]);
+        if (b.x >= a.x + a.width)
+          break;
+        if (stacked (a, b, gap)) {
+          int ra = root_of (s.parent, s.order[k]);
+          int rb = root_of (s.parent, s.order[j]);
+          s.parent[std::max (ra, rb)] = std::min (ra, rb);
+        }
+      }
+    }
+  }
+  /* A root has the lowest label of its stack, so it comes first. */
+  std::vector<int> &slot = s.slot;
+  slot.assign ((size_t) std::max (n, 1), -1);
+  for (int i = 1; i < n; i++) {
+    int r = root_of (s.parent, i);
+    cv::Rect box = component_box (stats, i);
+    int cells = stats.at<int> (i, cv::CC_STAT_AREA);
+    if (r == i) {
+      slot[i] = (int) blobs.size ();
+      blobs.push_back ({ i, box, cells });
+      continue;
+    }
+    ct_blob &b = blobs[(size_t) slot[r]];
+    b.box |= box;
+    b.cells += cells;
+    for (int y = box.y; y < box.y + box.height; y++) {
+      int *row = labels.ptr<int> (y);
+      for (int x = box.x; x < box.x + box.width; x++)
+        if (row[x] == i)
+          row[x] = r;
+    }
   }
 }

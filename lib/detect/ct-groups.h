@@ -13,13 +13,32 @@ struct ct_blob_part {
   int cells;     /* the part's pixels of the blob */
 };
 
+/* A foreground object before its split: one connected component, or
+ * several stacked one above another. */
+struct ct_blob {
+  int label;     /* its pixels' value in the label image */
+  cv::Rect box;
+  int cells;
+};
+
 /* Kept by the caller so that a frame's splits allocate nothing once their
  * sizes have been seen. */
 struct ct_groups_scratch {
   std::vector<int> counts;
   std::vector<float> smooth, left_max;
   std::vector<std::pair<int, int>> ranges;
+  std::vector<int> parent, order, slot;
 };
+
+/* The n - 1 components of labels (stats as connectedComponentsWithStats
+ * gives them) as blobs, those stacked one above another merged: two
+ * components whose columns overlap by half the narrower one's width and
+ * whose rows are less than `gap` times the shorter one's height apart are
+ * one object (a walker cut at the waist, a head apart from its legs). The
+ * merged components take their first member's label in labels. gap 0
+ * merges nothing. */
+void ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n,
+    double gap, ct_groups_scratch &s, std::vector<ct_blob> &blobs);
 
 /* Appends to parts the pieces of blob `label` (box: its bounding box in
  * labels, cells: its pixels): the blob is cut at the deepest column below

@@ -44,6 +44,13 @@ typedef struct {
                           * of the lower peak beside it, [0, 1], 0: never;
                           * 0.6, chosen on ADL-Rundle-6 and scored on PETS
                           * (docs/parameters.md) */
+  double stack_gap;      /* components stacked one above another (their
+                          * columns overlapping by half the narrower's
+                          * width) less than this many times the shorter
+                          * one's height apart are one object, [0, 10], 0:
+                          * never; 0: on PETS it also merges people at two
+                          * depths (docs/parameters.md, "Pieces stacked
+                          * one above another") */
 } ct_detect_params;
 
 /* One detected object: its box and its foreground area, px. */
