@@ -32,15 +32,21 @@ paint (int x, int y, int w, int h)
 }
 
 static ct_detector *
+detector_from (const ct_detect_params *p)
+{
+  ct_detector *d = NULL;
+  ck_assert_int_eq (ct_detector_new (p, &d, NULL), CT_OK);
+  return d;
+}
+
+static ct_detector *
 detector_with (int downscale, double split_valley)
 {
   ct_detect_params p;
   ct_detect_params_init (&p);
   p.downscale = downscale;
   p.split_valley = split_valley;
-  ct_detector *d = NULL;
-  ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
-  return d;
+  return detector_from (&p);
 }
 
 static ct_detector *
@@ -145,13 +151,20 @@ END_TEST
 /* Two walkers side by side, 24x60 each, their feet joined by a 12 px bar
  * 4 px high: one blob, whose column profile is 60 over each body and 4
  * between them; and a car, 70x30, whose profile is flat. */
-static int
-side_by_side (ct_detector *d)
+/* 60 frames of the background alone. */
+static void
+learn_background (ct_detector *d)
 {
   for (int f = 0; f < 60; f++) {
     render (0, 0, 0);
     process (d);
   }
+}
+
+static int
+side_by_side (ct_detector *d)
+{
+  learn_background (d);
   render (0, 0, 0);
   paint (60, 50, 24, 60);
   paint (84, 106, 12, 4);
@@ -202,12 +215,8 @@ stacked_pieces (double stack_gap)
   ct_detect_params p;
   ct_detect_params_init (&p);
   p.stack_gap = stack_gap;
-  ct_detector *d = NULL;
-  ck_assert_int_eq (ct_detector_new (&p, &d, NULL), CT_OK);
-  for (int f = 0; f < 60; f++) {
-    render (0, 0, 0);
-    process (d);
-  }
+  ct_detector *d = detector_from (&p);
+  learn_background (d);
   render (0, 0, 0);
   paint (60, 40, 24, 30);
   paint (62, 84, 20, 28);
