@@ -48,9 +48,9 @@ typedef struct {
                           * columns overlapping by half the narrower's
                           * width) less than this many times the shorter
                           * one's height apart are one object, [0, 10], 0:
-                          * never; 0: on PETS it also merges people at two
-                          * depths (docs/parameters.md, "Pieces stacked
-                          * one above another") */
+                          * never; 0, as on PETS it also merges people at
+                          * two depths (docs/parameters.md, "Pieces
+                          * stacked one above another") */
 } ct_detect_params;
 
 /* One detected object: its box and its foreground area, px. */
