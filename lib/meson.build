@@ -71,6 +71,7 @@ ct_sources = files(
   'klt/ct-klt.cpp',
   'detect/ct-detect.cpp',
   'detect/ct-groups.cpp',
+  'detect/ct-heights.cpp',
   'keypoints/ct-orb.cpp',
 )
 

@@ -26,7 +26,7 @@
  * and they fill at least #GstCornerTrackDetect:min-fill of their box. A
  * component that holds objects side by side is cut between them
  * (#GstCornerTrackDetect:split-valley); pieces stacked one above another
- * can be merged first (#GstCornerTrackDetect:stack-gap). The
+ * are merged first (#GstCornerTrackDetect:stack-gap). The
  * model learns for about #GstCornerTrackDetect:history frames before an
  * object that stops becomes background. A moving camera moves the whole
  * background: use `cornertrack auto-init` there instead.
@@ -502,16 +502,19 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
    * above another (a head, the legs). Two pieces whose columns overlap by
    * half the narrower one's width, and whose rows lie less than this many
    * times the shorter one's height apart, are merged into one object
-   * before the split. 0 merges nothing. Off by default: it also merges a
-   * near person with a far one seen just above him. On ADL-Rundle-6's
-   * eye-level camera, 1 lifts the tracks started from 0.16 to 0.28 IDF1;
-   * on PETS 2009, which looks down on its walkers, it costs 0.06 IDF1
+   * before the split, unless the two together are half again as tall as
+   * an object standing where they stand: a near walker just below a far
+   * one stays apart. That height is a line in the foot's row (the ground
+   * plane), fitted to the objects found lately, used once it explains
+   * their heights. 0 merges nothing. The tracks started go from MOTA 0.426
+   * to 0.485 on PETS 2009 and from -1.145 to -0.362 on ADL-Rundle-6
    * (docs/parameters.md, "Pieces stacked one above another").
    */
   g_object_class_install_property (gobject_class, PROP_STACK_GAP,
       g_param_spec_double ("stack-gap", "Stack gap",
           "Pieces one above another less than this many times the shorter "
-          "one's height apart are merged into one object; 0: never",
+          "one's height apart are merged into one object, unless too tall "
+          "for one object there; 0: never",
           0.0, 10.0, def.stack_gap, DETECT_FLAGS));
   /**
    * GstCornerTrackDetect:roi-type:

@@ -23,8 +23,10 @@ import numpy as np
 
 import ctpeers
 
-# cornertrackdetect's min-area, min-fill and split-valley
-MIN_AREA, MIN_FILL, SPLIT_VALLEY = 100, 0.2, 0.6
+# cornertrackdetect's min-area, min-fill, split-valley and stack-gap
+MIN_AREA, MIN_FILL, SPLIT_VALLEY, STACK_GAP = 100, 0.2, 0.6, 10.0
+# lib/detect/ct-heights.cpp's objects kept, bands and band size
+HEIGHTS_SEEN, HEIGHTS_BANDS, HEIGHTS_BAND_MIN = 4096, 8, 5
 MIN_PIECE = 3  # lib/detect/ct-groups.cpp's narrowest piece
 HOG_MARGIN = 16 / 64, 16 / 128  # of the window, each side (Dalal-Triggs)
 HOG_ENLARGE, HOG_ENLARGE_BELOW = 1.5, 1280  # the factor, and for what width
@@ -59,11 +61,82 @@ def split_blob(blob, x, y):
     return boxes
 
 
+class Heights:
+    """lib/detect/ct-heights.cpp: the objects' height as a line in their
+    foot row, fitted to the median height of each eighth of the objects
+    seen lately, ordered by foot row."""
+
+    def __init__(self):
+        self.seen, self.line = [], None
+
+    def add(self, boxes):
+        self.seen = (self.seen + [(b[3], b[3] - b[1]) for b in boxes])[
+            -HEIGHTS_SEEN:]
+
+    def fit(self):
+        self.line = None
+        n = len(self.seen)
+        if n < HEIGHTS_BANDS * HEIGHTS_BAND_MIN:
+            return
+        p = sorted(self.seen, key=lambda v: v[0])
+        xs, ys = [], []
+        for b in range(HEIGHTS_BANDS):
+            lo, hi = n * b // HEIGHTS_BANDS, n * (b + 1) // HEIGHTS_BANDS
+            band = sorted(v[1] for v in p[lo:hi])
+            xs.append(p[(lo + hi) // 2][0])
+            ys.append(band[len(band) // 2])
+        xs, ys = np.array(xs, float), np.array(ys, float)
+        sxx = ((xs - xs.mean()) ** 2).sum()
+        syy = ((ys - ys.mean()) ** 2).sum()
+        sxy = ((xs - xs.mean()) * (ys - ys.mean())).sum()
+        if sxx > 0 and syy > 0 and sxy > 0 and sxy * sxy / (sxx * syy) > 0.5:
+            slope = sxy / sxx
+            self.line = (slope, ys.mean() - slope * xs.mean())
+
+    def one_object(self, top, foot):
+        return self.line is None or \
+            foot - top < 1.5 * (self.line[0] * foot + self.line[1])
+
+
+def stack(stats, heights):
+    """lib/detect/ct-groups.cpp's ct_stack_blobs: the components' groups,
+    those stacked one above another merged (each a list of labels)."""
+    n = len(stats)
+    parent = list(range(n))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    order = sorted(range(1, n), key=lambda i: stats[i][0]) \
+        if STACK_GAP > 0 else []
+    for k, a in enumerate(order):
+        xa, ya, wa, ha = stats[a][:4]
+        for b in order[k + 1:]:
+            xb, yb, wb, hb = stats[b][:4]
+            if xb >= xa + wa:
+                break
+            overlap = min(xa + wa, xb + wb) - max(xa, xb)
+            apart = max(ya, yb) - min(ya + ha, yb + hb)
+            if 2 * overlap < min(wa, wb) or \
+                    not apart < STACK_GAP * min(ha, hb):
+                continue
+            if heights.one_object(min(ya, yb), max(ya + ha, yb + hb)):
+                ra, rb = root(a), root(b)
+                parent[max(ra, rb)] = min(ra, rb)
+    groups = {}
+    for i in range(1, n):
+        groups.setdefault(root(i), []).append(i)
+    return list(groups.values())
+
+
 class Mog2:
     def __init__(self):
         self.mog = cv2.createBackgroundSubtractorMOG2(500, 16, True)
         self.open = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
         self.close = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9))
+        self.heights = Heights()
 
     def __call__(self, img):
         mask = self.mog.apply(img)
@@ -72,9 +145,17 @@ class Mog2:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, self.close)
         n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, 8)
         boxes = []
-        for i, (x, y, w, h, area) in enumerate(stats[1:n], 1):
-            if area >= MIN_AREA and area >= MIN_FILL * w * h:
-                boxes += split_blob(labels[y:y + h, x:x + w] == i, x, y)
+        for group in stack(stats, self.heights):
+            x0 = min(stats[i][0] for i in group)
+            y0 = min(stats[i][1] for i in group)
+            x1 = max(stats[i][0] + stats[i][2] for i in group)
+            y1 = max(stats[i][1] + stats[i][3] for i in group)
+            area = sum(stats[i][4] for i in group)
+            if area >= MIN_AREA and area >= MIN_FILL * (x1 - x0) * (y1 - y0):
+                blob = np.isin(labels[y0:y1, x0:x1], group)
+                boxes += split_blob(blob, x0, y0)
+        self.heights.add(boxes)
+        self.heights.fit()
         return np.array(boxes, float).reshape(-1, 4), np.ones(len(boxes))
 
 

@@ -246,6 +246,54 @@ START_TEST (test_stacked_pieces_are_merged)
 }
 END_TEST
 
+/* Walkers on flat ground seen from above: the lower the feet, the taller
+ * (height 0.25 times the foot's row, plus 5). */
+static void
+paint_walker (int x, int foot)
+{
+  int h = foot / 4 + 5;
+  paint (x, foot - h, h / 3, h);
+}
+
+START_TEST (test_stacked_at_two_depths_kept_apart)
+{
+  ct_detect_params p;
+  ct_detect_params_init (&p);
+  ct_detector *d = detector_from (&p);
+  learn_background (d);
+  /* Three walkers at three depths, 90 objects to learn their heights
+   * from. */
+  for (int f = 0; f < 30; f++) {
+    render (0, 0, 0);
+    paint_walker (10 + 5 * f, 80);
+    paint_walker (100 + 5 * f, 150);
+    paint_walker (20 + 5 * f, 220);
+    ck_assert_int_eq (process (d), 3);
+  }
+  /* A far walker (feet at row 100, 30 px tall) 15 px above a near one's
+   * head (feet at 190, 52 px tall): together, twice as tall as one
+   * walker standing at row 190. And at feet row 200, one walker of 55
+   * px in two pieces 15 px apart, as tall as a walker there. */
+  render (0, 0, 0);
+  paint (40, 70, 10, 30);
+  paint (36, 138, 17, 52);
+  paint (200, 145, 18, 25);
+  paint (200, 180, 18, 20);
+  int n = process (d);
+  const ct_detection *o = ct_detector_objects (d, &n);
+  ct_box far = { 40, 70, 10, 30 }, near = { 36, 138, 17, 52 },
+      cut = { 200, 145, 18, 55 };
+  int found = 0;
+  for (int i = 0; i < n; i++)
+    found += (ct_box_iou (o[i].box, far) >= 0.8f)
+        + (ct_box_iou (o[i].box, near) >= 0.8f) * 10
+        + (ct_box_iou (o[i].box, cut) >= 0.8f) * 100;
+  ck_assert_int_eq (n, 3);
+  ck_assert_int_eq (found, 111);
+  ct_detector_free (d);
+}
+END_TEST
+
 START_TEST (test_bad_params_and_input)
 {
   ct_detect_params p;
@@ -366,6 +414,7 @@ detect_suite (void)
   tcase_add_test (tc, test_small_and_thin_objects_are_dropped);
   tcase_add_test (tc, test_side_by_side_are_split);
   tcase_add_test (tc, test_stacked_pieces_are_merged);
+  tcase_add_test (tc, test_stacked_at_two_depths_kept_apart);
   tcase_add_test (tc, test_colour_formats_agree);
   tcase_add_test (tc, test_bad_params_and_input);
   suite_add_tcase (s, tc);

@@ -26,6 +26,7 @@ struct ct_detector {
   std::vector<ct_blob_part> parts;
   std::vector<ct_blob> blobs;
   ct_groups_scratch groups;
+  ct_heights heights;
 };
 
 extern "C" void
@@ -40,7 +41,7 @@ ct_detect_params_init (ct_detect_params *p)
   p->min_fill = 0.2;
   p->downscale = 1;
   p->split_valley = 0.6;
-  p->stack_gap = 0.0;
+  p->stack_gap = 10.0;
 }
 
 extern "C" ct_status
@@ -91,6 +92,7 @@ start_model (ct_detector *d)
 {
   d->mog = cv::createBackgroundSubtractorMOG2 (d->params.history,
       d->params.var_threshold, d->params.detect_shadows != 0);
+  ct_heights_reset (d->heights);
   int s = d->params.downscale;
   if (s != d->scale) {
     int k = (int) std::lround ((double) CLOSE_PX / s) | 1;
@@ -179,12 +181,12 @@ frame_area (const ct_detector *d, int cells)
 
 /* One object in the frame's pixels, clipped to it, when it is large
  * enough. */
-static void
+static bool
 add_object (ct_detector *d, const cv::Rect &r, int cells)
 {
   double area = frame_area (d, cells);
   if (area < 0.0)
-    return;
+    return false;
   float s = (float) d->scale, fw = (float) d->width, fh = (float) d->height;
   ct_detection o;
   o.box.x = s * (float) r.x;
@@ -193,6 +195,7 @@ add_object (ct_detector *d, const cv::Rect &r, int cells)
   o.box.h = std::min (s * (float) r.height, fh - o.box.y);
   o.area = (int) std::min (area, (double) (1 << 30));
   d->objects.push_back (o);
+  return true;
 }
 
 /* The mask's connected components, those stacked one above another
@@ -205,7 +208,8 @@ collect (ct_detector *d)
   int n = cv::connectedComponentsWithStats (d->mask, d->labels, d->stats,
       d->centroids, 8, CV_32S);
   d->objects.clear ();
-  ct_stack_blobs (d->labels, d->stats, n, p.stack_gap, d->groups, d->blobs);
+  ct_stack_blobs (d->labels, d->stats, n, p.stack_gap, d->heights,
+      d->groups, d->blobs);
   for (const ct_blob &b : d->blobs) {
     if (frame_area (d, b.cells) < 0.0
         || b.cells < p.min_fill * (double) b.box.area ())
@@ -214,8 +218,10 @@ collect (ct_detector *d)
     ct_split_blob (d->labels, b.label, b.box, b.cells, p.split_valley,
         d->groups, d->parts);
     for (const ct_blob_part &part : d->parts)
-      add_object (d, part.box, part.cells);
+      if (add_object (d, part.box, part.cells))
+        ct_heights_add (d->heights, part.box);
   }
+  ct_heights_fit (d->heights);
   std::stable_sort (d->objects.begin (), d->objects.end (),
       [] (const ct_detection &a, const ct_detection &b) {
         return a.area > b.area;

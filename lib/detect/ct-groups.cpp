@@ -158,7 +158,8 @@ stacked (const cv::Rect &a, const cv::Rect &b, double gap)
 
 void
 ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n, double gap,
-    ct_groups_scratch &s, std::vector<ct_blob> &blobs)
+    const ct_heights &heights, ct_groups_scratch &s,
+    std::vector<ct_blob> &blobs)
 {
   blobs.clear ();
   s.parent.resize ((size_t) std::max (n, 1));
@@ -180,7 +181,7 @@ ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n, double gap,
         cv::Rect b = component_box (stats, s.order[j]);
         if (b.x >= a.x + a.width)
           break;
-        if (stacked (a, b, gap)) {
+        if (stacked (a, b, gap) && ct_heights_one_object (heights, a | b)) {
           int ra = root_of (s.parent, s.order[k]);
           int rb = root_of (s.parent, s.order[j]);
           s.parent[std::max (ra, rb)] = std::min (ra, rb);

@@ -8,6 +8,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "ct-heights.h"
+
 struct ct_blob_part {
   cv::Rect box;  /* in the label image's pixels */
   int cells;     /* the part's pixels of the blob */
@@ -34,11 +36,13 @@ struct ct_groups_scratch {
  * gives them) as blobs, those stacked one above another merged: two
  * components whose columns overlap by half the narrower one's width and
  * whose rows are less than `gap` times the shorter one's height apart are
- * one object (a walker cut at the waist, a head apart from its legs). The
- * merged components take their first member's label in labels. gap 0
- * merges nothing. */
+ * one object (a walker cut at the waist, a head apart from its legs),
+ * unless the two together are too tall for one object where they stand
+ * (heights: a near walker just below a far one). The merged components
+ * take their first member's label in labels. gap 0 merges nothing. */
 void ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n,
-    double gap, ct_groups_scratch &s, std::vector<ct_blob> &blobs);
+    double gap, const ct_heights &heights, ct_groups_scratch &s,
+    std::vector<ct_blob> &blobs);
 
 /* Appends to parts the pieces of blob `label` (box: its bounding box in
  * labels, cells: its pixels): the blob is cut at the deepest column below

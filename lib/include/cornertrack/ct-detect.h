@@ -47,10 +47,12 @@ typedef struct {
   double stack_gap;      /* components stacked one above another (their
                           * columns overlapping by half the narrower's
                           * width) less than this many times the shorter
-                          * one's height apart are one object, [0, 10], 0:
-                          * never; 0, as on PETS it also merges people at
-                          * two depths (docs/parameters.md, "Pieces
-                          * stacked one above another") */
+                          * one's height apart are one object, unless the
+                          * two are too tall for one object where they
+                          * stand (a line of the objects' heights against
+                          * their foot rows, learnt as they are found),
+                          * [0, 10], 0: never; 10 (docs/parameters.md,
+                          * "Pieces stacked one above another") */
 } ct_detect_params;
 
 /* One detected object: its box and its foreground area, px. */
