@@ -206,6 +206,28 @@ START_TEST (test_side_by_side_are_split)
 }
 END_TEST
 
+/* The objects found in a frame that holds only the given rectangles. */
+static const ct_detection *
+objects_in (ct_detector *d, const ct_box *rects, int k, int *n)
+{
+  render (0, 0, 0);
+  for (int i = 0; i < k; i++)
+    paint ((int) rects[i].x, (int) rects[i].y, (int) rects[i].w,
+        (int) rects[i].h);
+  process (d);
+  return ct_detector_objects (d, n);
+}
+
+/* How many of the n objects o cover box with at least IoU iou. */
+static int
+covering (const ct_detection *o, int n, ct_box box, float iou)
+{
+  int k = 0;
+  for (int i = 0; i < n; i++)
+    k += ct_box_iou (o[i].box, box) >= iou;
+  return k;
+}
+
 /* A walker whose middle matches the background: a torso of 24x30 and legs
  * of 24x28, 14 px apart, more than the closing bridges; and two squares
  * in the same columns, 100 px apart. The objects found with stack_gap. */
@@ -217,21 +239,14 @@ stacked_pieces (double stack_gap)
   p.stack_gap = stack_gap;
   ct_detector *d = detector_from (&p);
   learn_background (d);
-  render (0, 0, 0);
-  paint (60, 40, 24, 30);
-  paint (62, 84, 20, 28);
-  paint (200, 20, 30, 30);
-  paint (200, 150, 30, 30);
-  int n = process (d);
-  const ct_detection *o = ct_detector_objects (d, &n);
-  ct_box walker = { 60, 40, 24, 72 }, top = { 200, 20, 30, 30 },
-      bottom = { 200, 150, 30, 30 };
-  int whole = 0, squares = 0;
-  for (int i = 0; i < n; i++) {
-    whole += ct_box_iou (o[i].box, walker) >= 0.9f;
-    squares += ct_box_iou (o[i].box, top) >= 0.9f
-        || ct_box_iou (o[i].box, bottom) >= 0.9f;
-  }
+  const ct_box rects[] = { {60, 40, 24, 30}, {62, 84, 20, 28},
+    {200, 20, 30, 30}, {200, 150, 30, 30} };
+  int n;
+  const ct_detection *o = objects_in (d, rects, 4, &n);
+  ct_box walker = { 60, 40, 24, 72 };
+  int whole = covering (o, n, walker, 0.9f);
+  int squares = covering (o, n, rects[2], 0.9f)
+      + covering (o, n, rects[3], 0.9f);
   ct_detector_free (d);
   ck_assert_int_eq (squares, 2);
   return n * 10 + whole;
@@ -274,22 +289,15 @@ START_TEST (test_stacked_at_two_depths_kept_apart)
    * head (feet at 190, 52 px tall): together, twice as tall as one
    * walker standing at row 190. And at feet row 200, one walker of 55
    * px in two pieces 15 px apart, as tall as a walker there. */
-  render (0, 0, 0);
-  paint (40, 70, 10, 30);
-  paint (36, 138, 17, 52);
-  paint (200, 145, 18, 25);
-  paint (200, 180, 18, 20);
-  int n = process (d);
-  const ct_detection *o = ct_detector_objects (d, &n);
-  ct_box far = { 40, 70, 10, 30 }, near = { 36, 138, 17, 52 },
-      cut = { 200, 145, 18, 55 };
-  int found = 0;
-  for (int i = 0; i < n; i++)
-    found += (ct_box_iou (o[i].box, far) >= 0.8f)
-        + (ct_box_iou (o[i].box, near) >= 0.8f) * 10
-        + (ct_box_iou (o[i].box, cut) >= 0.8f) * 100;
+  const ct_box rects[] = { {40, 70, 10, 30}, {36, 138, 17, 52},
+    {200, 145, 18, 25}, {200, 180, 18, 20} };
+  int n;
+  const ct_detection *o = objects_in (d, rects, 4, &n);
+  ct_box cut = { 200, 145, 18, 55 };
   ck_assert_int_eq (n, 3);
-  ck_assert_int_eq (found, 111);
+  ck_assert_int_eq (covering (o, n, rects[0], 0.8f), 1);
+  ck_assert_int_eq (covering (o, n, rects[1], 0.8f), 1);
+  ck_assert_int_eq (covering (o, n, cut, 0.8f), 1);
   ct_detector_free (d);
 }
 END_TEST
