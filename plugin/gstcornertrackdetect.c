@@ -506,8 +506,8 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
    * an object standing where they stand: a near walker just below a far
    * one stays apart. That height is a line in the foot's row (the ground
    * plane), fitted to the objects found lately, used once it explains
-   * their heights. 0 merges nothing. The tracks started go from MOTA 0.426
-   * to 0.485 on PETS 2009 and from -1.145 to -0.362 on ADL-Rundle-6
+   * 90% of their heights' variance. 0 merges nothing. The tracks started go from MOTA 0.426
+   * to 0.494 on PETS 2009 and from -1.145 to -0.082 on ADL-Rundle-6
    * (docs/parameters.md, "Pieces stacked one above another").
    */
   g_object_class_install_property (gobject_class, PROP_STACK_GAP,

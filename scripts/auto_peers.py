@@ -25,8 +25,8 @@ import ctpeers
 
 # cornertrackdetect's min-area, min-fill, split-valley and stack-gap
 MIN_AREA, MIN_FILL, SPLIT_VALLEY, STACK_GAP = 100, 0.2, 0.6, 10.0
-# lib/detect/ct-heights.cpp's objects kept, bands and band size
-HEIGHTS_SEEN, HEIGHTS_BANDS, HEIGHTS_BAND_MIN = 4096, 8, 5
+# lib/detect/ct-heights.cpp's objects kept, bands, band size and R^2
+HEIGHTS_SEEN, HEIGHTS_BANDS, HEIGHTS_BAND_MIN, EXPLAINED = 4096, 8, 5, 0.9
 MIN_PIECE = 3  # lib/detect/ct-groups.cpp's narrowest piece
 HOG_MARGIN = 16 / 64, 16 / 128  # of the window, each side (Dalal-Triggs)
 HOG_ENLARGE, HOG_ENLARGE_BELOW = 1.5, 1280  # the factor, and for what width
@@ -89,7 +89,8 @@ class Heights:
         sxx = ((xs - xs.mean()) ** 2).sum()
         syy = ((ys - ys.mean()) ** 2).sum()
         sxy = ((xs - xs.mean()) * (ys - ys.mean())).sum()
-        if sxx > 0 and syy > 0 and sxy > 0 and sxy * sxy / (sxx * syy) > 0.5:
+        if sxx > 0 and syy > 0 and sxy > 0 and \
+                sxy * sxy / (sxx * syy) > EXPLAINED:
             slope = sxy / sxx
             self.line = (slope, ys.mean() - slope * xs.mean())
 

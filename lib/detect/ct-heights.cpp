@@ -10,6 +10,11 @@
 #define BANDS 8
 /* Fewer than this many objects in an eighth, and its median is noise. */
 #define BAND_MIN 5
+/* The share of the medians' variance the line must explain. At half,
+ * the line held on ADL-Rundle-6's fragments of people as much as on whole
+ * ones, and refused whole ones (docs/parameters.md, "Pieces stacked one
+ * above another"). */
+#define EXPLAINED 0.9
 
 void
 ct_heights_reset (ct_heights &h)
@@ -64,8 +69,7 @@ ct_heights_fit (ct_heights &h)
     return;
   h.slope = sxy / sxx;
   h.intercept = my - h.slope * mx;
-  /* R^2 of the line over the medians. */
-  h.holds = sxy * sxy / (sxx * syy) > 0.5;
+  h.holds = sxy * sxy / (sxx * syy) > EXPLAINED;
 }
 
 bool

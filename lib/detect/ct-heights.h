@@ -28,7 +28,7 @@ void ct_heights_reset (ct_heights &h);
 void ct_heights_add (ct_heights &h, const cv::Rect &box);
 
 /* Fits the line to what was added; it holds when each eighth has enough
- * objects, its slope is positive, and it explains more than half of the
+ * objects, its slope is positive, and it explains 90% of the
  * medians' variance. */
 void ct_heights_fit (ct_heights &h);
 
