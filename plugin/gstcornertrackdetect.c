@@ -501,14 +501,14 @@ gst_corner_track_detect_class_init (GstCornerTrackDetectClass * klass)
    * A walker whose shirt matches the background comes out as pieces one
    * above another (a head, the legs). Two pieces whose columns overlap by
    * half the narrower one's width, and whose rows lie less than this many
-   * times the shorter one's height apart, are merged into one object
-   * before the split, unless the two together are half again as tall as
-   * an object standing where they stand: a near walker just below a far
-   * one stays apart. That height is a line in the foot's row (the ground
-   * plane), fitted to the objects found lately, used once it explains
-   * 90% of their heights' variance. 0 merges nothing. The tracks started go from MOTA 0.426
-   * to 0.494 on PETS 2009 and from -1.145 to -0.082 on ADL-Rundle-6
-   * (docs/parameters.md, "Pieces stacked one above another").
+   * times the shorter one's height apart, are merged into one object before
+   * the split, unless the two stacks they join are together half again as
+   * tall as an object standing where they stand: a near walker just below a
+   * far one stays apart. That height is a line in the foot's row (the ground
+   * plane), fitted to the objects found lately, used once it explains 90% of
+   * their heights' variance. 0 merges nothing. The tracks started go from
+   * MOTA 0.426 to 0.500 on PETS 2009 and from -1.145 to -0.073 on
+   * ADL-Rundle-6 (docs/parameters.md, "Pieces stacked one above another").
    */
   g_object_class_install_property (gobject_class, PROP_STACK_GAP,
       g_param_spec_double ("stack-gap", "Stack gap",

@@ -104,6 +104,7 @@ def stack(stats, heights):
     those stacked one above another merged (each a list of labels)."""
     n = len(stats)
     parent = list(range(n))
+    rows = [(y, y + h) for _, y, _, h, _ in stats]  # each stack's, at its root
 
     def root(i):
         while parent[i] != i:
@@ -123,9 +124,12 @@ def stack(stats, heights):
             if 2 * overlap < min(wa, wb) or \
                     not apart < STACK_GAP * min(ha, hb):
                 continue
-            if heights.one_object(min(ya, yb), max(ya + ha, yb + hb)):
-                ra, rb = root(a), root(b)
+            ra, rb = root(a), root(b)
+            whole = (min(rows[ra][0], rows[rb][0]),
+                     max(rows[ra][1], rows[rb][1]))
+            if ra != rb and heights.one_object(*whole):
                 parent[max(ra, rb)] = min(ra, rb)
+                rows[min(ra, rb)] = whole
     groups = {}
     for i in range(1, n):
         groups.setdefault(root(i), []).append(i)

@@ -72,11 +72,11 @@ MIN_MOT = {
 # (cornertrack-eval --detect), set the same way on 2026-12-15 with the split
 # of blobs side by side (PETS MOTA 0.445, 0.441, 0.452), and raised on
 # 2026-12-25 with the pieces stacked one above another merged (PETS MOTA
-# 0.495, 0.493, 0.505, IDF1 0.624, 0.544, 0.609; ADL-Rundle-6 MOTA -0.065,
-# -0.076, -0.084, IDF1 0.310, 0.327, 0.323).
+# 0.497, 0.485, 0.515, IDF1 0.619, 0.610, 0.629; ADL-Rundle-6 MOTA -0.081,
+# -0.063, -0.057, IDF1 0.293, 0.338, 0.319).
 MIN_MOT_DETECT = {
-    "pets09_s2l1": {"mota": 0.397, "idf1": 0.542},
-    "mot15_adl_rundle6_part": {"mota": -0.175, "idf1": 0.270},
+    "pets09_s2l1": {"mota": 0.399, "idf1": 0.569},
+    "mot15_adl_rundle6_part": {"mota": -0.167, "idf1": 0.267},
 }
 SEEDS = (1, 2, 3)
 

@@ -270,14 +270,15 @@ paint_walker (int x, int foot)
   paint (x, foot - h, h / 3, h);
 }
 
-START_TEST (test_stacked_at_two_depths_kept_apart)
+/* A detector with the default parameters that has seen three walkers at
+ * three depths, 90 objects to learn their heights from. */
+static ct_detector *
+detector_with_heights (void)
 {
   ct_detect_params p;
   ct_detect_params_init (&p);
   ct_detector *d = detector_from (&p);
   learn_background (d);
-  /* Three walkers at three depths, 90 objects to learn their heights
-   * from. */
   for (int f = 0; f < 30; f++) {
     render (0, 0, 0);
     paint_walker (10 + 5 * f, 80);
@@ -285,6 +286,12 @@ START_TEST (test_stacked_at_two_depths_kept_apart)
     paint_walker (20 + 5 * f, 220);
     ck_assert_int_eq (process (d), 3);
   }
+  return d;
+}
+
+START_TEST (test_stacked_at_two_depths_kept_apart)
+{
+  ct_detector *d = detector_with_heights ();
   /* A far walker (feet at row 100, 30 px tall) 15 px above a near one's
    * head (feet at 190, 52 px tall): together, twice as tall as one
    * walker standing at row 190. And at feet row 200, one walker of 55
@@ -298,6 +305,21 @@ START_TEST (test_stacked_at_two_depths_kept_apart)
   ck_assert_int_eq (covering (o, n, rects[0], 0.8f), 1);
   ck_assert_int_eq (covering (o, n, rects[1], 0.8f), 1);
   ck_assert_int_eq (covering (o, n, cut, 0.8f), 1);
+  ct_detector_free (d);
+}
+END_TEST
+
+START_TEST (test_stack_judged_whole)
+{
+  ct_detector *d = detector_with_heights ();
+  /* Three pieces in one column down to row 200, where a walker is 55 px
+   * tall: each two neighbours could be one walker, the three together
+   * (90 px) are more than one. */
+  const ct_box rects[] = { {200, 110, 18, 25}, {200, 145, 18, 25},
+    {200, 180, 18, 20} };
+  int n;
+  objects_in (d, rects, 3, &n);
+  ck_assert_int_eq (n, 2);
   ct_detector_free (d);
 }
 END_TEST
@@ -423,6 +445,7 @@ detect_suite (void)
   tcase_add_test (tc, test_side_by_side_are_split);
   tcase_add_test (tc, test_stacked_pieces_are_merged);
   tcase_add_test (tc, test_stacked_at_two_depths_kept_apart);
+  tcase_add_test (tc, test_stack_judged_whole);
   tcase_add_test (tc, test_colour_formats_agree);
   tcase_add_test (tc, test_bad_params_and_input);
   suite_add_tcase (s, tc);

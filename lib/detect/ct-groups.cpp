@@ -164,9 +164,11 @@ ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n, double gap,
   blobs.clear ();
   s.parent.resize ((size_t) std::max (n, 1));
   s.order.clear ();
+  s.stack_box.resize ((size_t) std::max (n, 1));
   for (int i = 1; i < n; i++) {
     s.parent[i] = i;
     s.order.push_back (i);
+    s.stack_box[i] = component_box (stats, i);
   }
   if (gap > 0.0) {
     /* By left edge, so that each component meets only those that begin
@@ -181,10 +183,16 @@ ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n, double gap,
         cv::Rect b = component_box (stats, s.order[j]);
         if (b.x >= a.x + a.width)
           break;
-        if (stacked (a, b, gap) && ct_heights_one_object (heights, a | b)) {
-          int ra = root_of (s.parent, s.order[k]);
-          int rb = root_of (s.parent, s.order[j]);
+        if (!stacked (a, b, gap))
+          continue;
+        /* The heights judge the two stacks whole: pieces that pass two by
+         * two can still add up to two objects. */
+        int ra = root_of (s.parent, s.order[k]);
+        int rb = root_of (s.parent, s.order[j]);
+        cv::Rect whole = s.stack_box[ra] | s.stack_box[rb];
+        if (ra != rb && ct_heights_one_object (heights, whole)) {
           s.parent[std::max (ra, rb)] = std::min (ra, rb);
+          s.stack_box[std::min (ra, rb)] = whole;
         }
       }
     }

@@ -30,6 +30,7 @@ struct ct_groups_scratch {
   std::vector<float> smooth, left_max;
   std::vector<std::pair<int, int>> ranges;
   std::vector<int> parent, order, slot;
+  std::vector<cv::Rect> stack_box;  /* each stack's box, at its root */
 };
 
 /* The n - 1 components of labels (stats as connectedComponentsWithStats
@@ -37,8 +38,8 @@ struct ct_groups_scratch {
  * components whose columns overlap by half the narrower one's width and
  * whose rows are less than `gap` times the shorter one's height apart are
  * one object (a walker cut at the waist, a head apart from its legs),
- * unless the two together are too tall for one object where they stand
- * (heights: a near walker just below a far one). The merged components
+ * unless the two stacks they belong to are together too tall for one
+ * object where they stand (heights: a near walker just below a far one). The merged components
  * take their first member's label in labels. gap 0 merges nothing. */
 void ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n,
     double gap, const ct_heights &heights, ct_groups_scratch &s,
