@@ -39,8 +39,9 @@ struct ct_groups_scratch {
  * whose rows are less than `gap` times the shorter one's height apart are
  * one object (a walker cut at the waist, a head apart from its legs),
  * unless the two stacks they belong to are together too tall for one
- * object where they stand (heights: a near walker just below a far one). The merged components
- * take their first member's label in labels. gap 0 merges nothing. */
+ * object where they stand (heights: a near walker just below a far
+ * one). The merged components take their first member's label in labels.
+ * gap 0 merges nothing. */
 void ct_stack_blobs (cv::Mat &labels, const cv::Mat &stats, int n,
     double gap, const ct_heights &heights, ct_groups_scratch &s,
     std::vector<ct_blob> &blobs);
