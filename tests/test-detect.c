@@ -82,6 +82,38 @@ process (ct_detector *d)
   return process_frame (d, &g);
 }
 
+/* 60 frames of the background alone. */
+static void
+learn_background (ct_detector *d)
+{
+  for (int f = 0; f < 60; f++) {
+    render (0, 0, 0);
+    process (d);
+  }
+}
+
+/* The objects found in a frame that holds only the given rectangles. */
+static const ct_detection *
+objects_in (ct_detector *d, const ct_box *rects, int k, int *n)
+{
+  render (0, 0, 0);
+  for (int i = 0; i < k; i++)
+    paint ((int) rects[i].x, (int) rects[i].y, (int) rects[i].w,
+        (int) rects[i].h);
+  process (d);
+  return ct_detector_objects (d, n);
+}
+
+/* How many of the n objects o cover box with at least IoU iou. */
+static int
+covering (const ct_detection *o, int n, ct_box box, float iou)
+{
+  int k = 0;
+  for (int i = 0; i < n; i++)
+    k += ct_box_iou (o[i].box, box) >= iou;
+  return k;
+}
+
 START_TEST (test_moving_square_is_found)
 {
   /* Early in its life MOG2 learns at 1 / frames seen: a model of 200
@@ -137,10 +169,7 @@ END_TEST
 START_TEST (test_small_and_thin_objects_are_dropped)
 {
   ct_detector *d = detector ();
-  for (int f = 0; f < 40; f++) {
-    render (0, 0, 0);
-    process (d);
-  }
+  learn_background (d);
   /* An 8x8 square: 64 px, under min_area. */
   render (150, 100, 8);
   ck_assert_int_eq (process (d), 0);
@@ -151,26 +180,15 @@ END_TEST
 /* Two walkers side by side, 24x60 each, their feet joined by a 12 px bar
  * 4 px high: one blob, whose column profile is 60 over each body and 4
  * between them; and a car, 70x30, whose profile is flat. */
-/* 60 frames of the background alone. */
-static void
-learn_background (ct_detector *d)
-{
-  for (int f = 0; f < 60; f++) {
-    render (0, 0, 0);
-    process (d);
-  }
-}
-
 static int
 side_by_side (ct_detector *d)
 {
+  const ct_box rects[] = { {60, 50, 24, 60}, {84, 106, 12, 4},
+    {96, 50, 24, 60}, {200, 150, 70, 30} };
+  int n;
   learn_background (d);
-  render (0, 0, 0);
-  paint (60, 50, 24, 60);
-  paint (84, 106, 12, 4);
-  paint (96, 50, 24, 60);
-  paint (200, 150, 70, 30);
-  return process (d);
+  objects_in (d, rects, 4, &n);
+  return n;
 }
 
 START_TEST (test_side_by_side_are_split)
@@ -205,28 +223,6 @@ START_TEST (test_side_by_side_are_split)
   ct_detector_free (d);
 }
 END_TEST
-
-/* The objects found in a frame that holds only the given rectangles. */
-static const ct_detection *
-objects_in (ct_detector *d, const ct_box *rects, int k, int *n)
-{
-  render (0, 0, 0);
-  for (int i = 0; i < k; i++)
-    paint ((int) rects[i].x, (int) rects[i].y, (int) rects[i].w,
-        (int) rects[i].h);
-  process (d);
-  return ct_detector_objects (d, n);
-}
-
-/* How many of the n objects o cover box with at least IoU iou. */
-static int
-covering (const ct_detection *o, int n, ct_box box, float iou)
-{
-  int k = 0;
-  for (int i = 0; i < n; i++)
-    k += ct_box_iou (o[i].box, box) >= iou;
-  return k;
-}
 
 /* A walker whose middle matches the background: a torso of 24x30 and legs
  * of 24x28, 14 px apart, more than the closing bridges; and two squares
