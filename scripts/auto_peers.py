@@ -67,25 +67,25 @@ class Heights:
     seen lately, ordered by foot row."""
 
     def __init__(self):
-        self.seen, self.line = [], None
+        self.seen, self.line = np.zeros((0, 2)), None  # foot row, height
 
     def add(self, boxes):
-        self.seen = (self.seen + [(b[3], b[3] - b[1]) for b in boxes])[
+        rows = np.array([(b[3], b[3] - b[1]) for b in boxes], float)
+        self.seen = np.concatenate([self.seen, rows.reshape(-1, 2)])[
             -HEIGHTS_SEEN:]
 
     def fit(self):
+        # In numpy: it runs inside the peers' timed loop, on every frame.
         self.line = None
         n = len(self.seen)
         if n < HEIGHTS_BANDS * HEIGHTS_BAND_MIN:
             return
-        p = sorted(self.seen, key=lambda v: v[0])
-        xs, ys = [], []
-        for b in range(HEIGHTS_BANDS):
-            lo, hi = n * b // HEIGHTS_BANDS, n * (b + 1) // HEIGHTS_BANDS
-            band = sorted(v[1] for v in p[lo:hi])
-            xs.append(p[(lo + hi) // 2][0])
-            ys.append(band[len(band) // 2])
-        xs, ys = np.array(xs, float), np.array(ys, float)
+        p = self.seen[np.argsort(self.seen[:, 0], kind="stable")]
+        edges = [n * b // HEIGHTS_BANDS for b in range(HEIGHTS_BANDS + 1)]
+        bands = list(zip(edges[:-1], edges[1:]))
+        xs = np.array([p[(lo + hi) // 2, 0] for lo, hi in bands])
+        ys = np.array([np.partition(p[lo:hi, 1], (hi - lo) // 2)
+                       [(hi - lo) // 2] for lo, hi in bands])
         sxx = ((xs - xs.mean()) ** 2).sum()
         syy = ((ys - ys.mean()) ** 2).sum()
         sxy = ((xs - xs.mean()) * (ys - ys.mean())).sum()
