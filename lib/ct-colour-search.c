@@ -42,6 +42,38 @@ surround_allows (const ct_target *tg, const ct_observation *obs,
   return there >= ct_bhattacharyya (hist_b, tg->surround);
 }
 
+/* Whether the box moved from b to to still holds half or more of the
+ * corners that KLT followed inside b and that move unlike the image's
+ * dominant motion by more than reassoc_motion and motion_ratio of the
+ * dominant motion's speed (the re-association's tolerance, taken of the
+ * background's speed instead of the target's): the target's own
+ * features. A corner already outside b, or one that moves with the
+ * background, says nothing against the shift: a ball's corners left on
+ * the wall behind it, the ground's under a panning camera (its parallax
+ * moves it by more than reassoc_motion; bag lost 0.028 with that alone).
+ * True when no corner counts. */
+static bool
+keeps_its_corners (const ct_target *tg, const ct_observation *obs,
+    const ct_params *p, ct_box b, ct_box to)
+{
+  double still = fmax (p->reassoc_motion,
+      p->motion_ratio * hypot (obs->dominant.x, obs->dominant.y));
+  double still2 = still * still;
+  int own = 0, kept = 0;
+  for (int i = 0; i < p->n_corners; i++) {
+    ct_pt c = tg->est[i];
+    if (!tg->followed[i] || !ct_box_contains (&b, c.x, c.y))
+      continue;
+    double ex = tg->assoc[i].vx + obs->camera.x - obs->dominant.x;
+    double ey = tg->assoc[i].vy + obs->camera.y - obs->dominant.y;
+    if (ex * ex + ey * ey <= still2)
+      continue;
+    own++;
+    kept += ct_box_contains (&to, c.x, c.y);
+  }
+  return 2 * kept >= own;
+}
+
 /* b moved by sign times offset, in b's own width and height. */
 static ct_box
 offset_box (ct_box b, ct_pt offset, float sign)
@@ -164,6 +196,12 @@ ct_target_search_box (ct_target *tg, const ct_observation *obs,
    * features, and KLT keeps them there. A box the corners let drift off its
    * target is pulled back the same way frame after frame. */
   if (held && before.x * dx + before.y * dy <= 0.0f)
+    return;
+  /* Nor may it carry the box off most of the target's own followed
+   * corners: a look-alike a box's height away pulls frame after frame as
+   * steadily as the target does (the dark wall above subway's walker, a
+   * 38 px jump), and the corners on the walker are what tell them apart. */
+  if (held && !keeps_its_corners (tg, obs, p, b, to))
     return;
   /* Whatever holds the box, the likeliest look-alike beside another
    * target is that target: there too the surround model must allow the

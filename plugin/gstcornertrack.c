@@ -878,7 +878,8 @@ gst_corner_track_colour_search_get_type (void)
         "Only when fewer than two corners were followed", "lost"},
     {CT_COLOUR_SEARCH_ALWAYS,
         "Every frame; against two or more followed corners, a shift only "
-        "on a second pull the same way", "always"},
+        "on a second pull the same way that keeps half of the target's "
+        "own", "always"},
     {0, NULL, NULL}
   };
   return enum_type (&type, "GstCornerTrackColourSearch", values);
@@ -1015,9 +1016,11 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * (a background-weighted RGB histogram), from where the corners put it;
    * on a better match the box and its corners move there (while KLT follows
    * two corners or more, only when the frame before's search pulled the
-   * same way). It keeps the box on targets KLT cannot follow: motion blur,
-   * smooth objects, walkers whose box holds more background corners than
-   * their own (docs/evaluation.md).
+   * same way, and when the shifted box keeps half or more of the followed
+   * corners inside it that move unlike the background). It keeps the box
+   * on targets KLT cannot follow: motion blur, smooth objects, walkers
+   * whose box holds more background corners than their own
+   * (docs/evaluation.md).
    */
   g_object_class_install_property (gobject_class, PROP_COLOUR_SEARCH,
       g_param_spec_enum ("colour-search", "Colour search",

@@ -58,10 +58,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
 # target alone in the tracker came to be kept while lost instead of
 # dropped (suv 0.449, 0.493, 0.425; freeman1 0.251, 0.249, 0.250; over 24
 # seeds suv 0.328 -> 0.439 and freeman1 0.229 -> 0.252).
+# Subway's was raised on 2026-12-25 (seventh stop), when a held box's
+# shift came to need to keep half of the target's own followed corners
+# (0.693, 0.721, 0.717; over 24 seeds 0.529 -> 0.655, spread 0.070, so
+# the mean of three less twice 0.040).
 MIN_SUCCESS_AUC = {
     "dtb70_surfing06": 0.439, "otb_coke": 0.579, "otb_crossing": 0.594,
     "otb_deer": 0.546, "otb_freeman1": 0.200, "otb_motorrolling": 0.094,
-    "otb_subway": 0.475, "otb_suv": 0.406, "vot2015_ball1": 0.733,
+    "otb_subway": 0.629, "otb_suv": 0.406, "vot2015_ball1": 0.733,
     "vot_bag": 0.448,
 }
 MIN_MOT = {

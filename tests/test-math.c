@@ -527,6 +527,8 @@ typedef struct {
   ct_params p;
   ct_step_ctx ctx;
   ct_observation obs;
+  bool followed;          /* the one corner's: moved by KLT */
+  ct_corner_assoc assoc;
 } search_fixture;
 
 static const ct_box square_box = { 21.5f, 21.5f, 16, 16 };
@@ -586,7 +588,7 @@ START_TEST (test_held_box_shifts_on_a_second_pull)
   ct_box truth = square_box, off = { 27, 21.5f, 16, 16 };
   ct_pt est = { 35, 30 }, particle = { 35, 30 };
   ct_target tg = { .box = off, .model = f.model, .est = &est,
-    .particles = &particle };
+    .particles = &particle, .followed = &f.followed, .assoc = &f.assoc };
   ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
   ck_assert_float_eq (tg.box.x, off.x);
   ck_assert_float_eq (est.x, 35.0f);
@@ -613,6 +615,39 @@ START_TEST (test_held_box_shifts_on_a_second_pull)
 }
 END_TEST
 
+START_TEST (test_held_shift_keeps_its_corners)
+{
+  /* A second pull moves the box 5.5 px left, onto the square. The one
+   * corner KLT follows stands at the box's right edge: moving unlike the
+   * background, it is the target's and the shift would leave it outside,
+   * so the box stays; still like the background, or inside the box after
+   * the shift, or outside the box before it, it does not hold the box;
+   * nor does it where the image pans at 10 px a frame and it moves 1 px
+   * less (the ground's parallax). */
+  static search_fixture f;
+  search_fixture_init (&f, 1);
+  ct_box off = { 27, 21.5f, 16, 16 };
+  const float xs[5] = { 41, 41, 35, 44, 41 }, vxs[5] = { 2, 0, 2, 2, 9 };
+  for (int c = 0; c < 5; c++) {
+    f.obs.dominant.x = c == 4 ? 10.0f : 0.0f;
+    ct_pt est = { xs[c], 30 }, particle = est;
+    f.followed = true;
+    f.assoc = (ct_corner_assoc) { .vx = vxs[c] };
+    ct_target tg = { .box = off, .model = f.model, .est = &est,
+      .particles = &particle, .followed = &f.followed, .assoc = &f.assoc,
+      .proposed = { -5.0f, 0.0f } };
+    ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
+    ck_assert_float_lt (tg.proposed.x, -4.0f);
+    if (c == 0) {
+      ck_assert_float_eq (tg.box.x, off.x);
+      ck_assert_float_eq (est.x, xs[c]);
+    } else {
+      ck_assert_float_eq_tol (tg.box.x, square_box.x, 1.0f);
+    }
+  }
+}
+END_TEST
+
 START_TEST (test_both_models_gate_a_shift)
 {
   /* colour_model both: with corners followed, a second pull towards the
@@ -626,7 +661,8 @@ START_TEST (test_both_models_gate_a_shift)
   ct_box off = { 27, 21.5f, 16, 16 }, elsewhere = { 40, 21.5f, 16, 16 };
   ct_pt est = { 35, 30 }, particle = { 35, 30 };
   ct_target tg = { .box = off, .model = f.model, .surround = surround,
-    .est = &est, .particles = &particle };
+    .est = &est, .particles = &particle, .followed = &f.followed,
+    .assoc = &f.assoc };
   const ct_box *models[2] = { &elsewhere, &square_box };
   for (int allows = 0; allows < 2; allows++) {
     ct_box_model (&f.map, *models[allows], 8.0f, CT_COLOUR_MODEL_SURROUND,
@@ -1231,6 +1267,7 @@ math_suite (void)
   tcase_add_test (ms, test_mean_shift_converges);
   tcase_add_test (ms, test_search_from_last_box);
   tcase_add_test (ms, test_held_box_shifts_on_a_second_pull);
+  tcase_add_test (ms, test_held_shift_keeps_its_corners);
   tcase_add_test (ms, test_both_models_gate_a_shift);
   tcase_add_test (ms, test_model_update);
   suite_add_tcase (s, ms);
