@@ -42,31 +42,38 @@ surround_allows (const ct_target *tg, const ct_observation *obs,
   return there >= ct_bhattacharyya (hist_b, tg->surround);
 }
 
+/* Whether motion (dx, dy) is alike to (rx, ry) by the re-association's
+ * tolerance: reassoc_motion, or motion_ratio of the reference's speed. */
+static bool
+alike (double dx, double dy, double rx, double ry, const ct_params *p)
+{
+  double tol = fmax (p->reassoc_motion, p->motion_ratio * hypot (rx, ry));
+  double ex = dx - rx, ey = dy - ry;
+  return ex * ex + ey * ey <= tol * tol;
+}
+
 /* Whether the box moved from b to to still holds half or more of the
- * corners that KLT followed inside b and that move unlike the image's
- * dominant motion by more than reassoc_motion and motion_ratio of the
- * dominant motion's speed (the re-association's tolerance, taken of the
- * background's speed instead of the target's): the target's own
- * features. A corner already outside b, or one that moves with the
- * background, says nothing against the shift: a ball's corners left on
- * the wall behind it, the ground's under a panning camera (its parallax
- * moves it by more than reassoc_motion; bag lost 0.028 with that alone).
- * True when no corner counts. */
+ * target's own corners: those KLT followed this frame inside b that move
+ * unlike the image's dominant motion and like the box, by the
+ * re-association's tolerance. A corner already outside b says nothing
+ * against the shift, nor does one that moves with the background (a
+ * ball's corners left on the wall behind it; the ground's under a panning
+ * camera, whose parallax moves it by more than reassoc_motion: bag lost
+ * 0.028 with that alone), nor one that moves unlike the box (a walker's
+ * corners passed to the walker who crosses him: PETS lost 0.020 MOTA
+ * without that test). True when no corner counts. */
 static bool
 keeps_its_corners (const ct_target *tg, const ct_observation *obs,
     const ct_params *p, ct_box b, ct_box to)
 {
-  double still = fmax (p->reassoc_motion,
-      p->motion_ratio * hypot (obs->dominant.x, obs->dominant.y));
-  double still2 = still * still;
   int own = 0, kept = 0;
   for (int i = 0; i < p->n_corners; i++) {
     ct_pt c = tg->est[i];
-    if (!tg->followed[i] || !ct_box_contains (&b, c.x, c.y))
-      continue;
-    double ex = tg->assoc[i].vx + obs->camera.x - obs->dominant.x;
-    double ey = tg->assoc[i].vy + obs->camera.y - obs->dominant.y;
-    if (ex * ex + ey * ey <= still2)
+    const ct_corner_assoc *a = &tg->assoc[i];
+    if (!tg->followed[i] || !ct_box_contains (&b, c.x, c.y)
+        || alike (a->vx + obs->camera.x, a->vy + obs->camera.y,
+            obs->dominant.x, obs->dominant.y, p)
+        || !alike (a->vx, a->vy, tg->box_vx, tg->box_vy, p))
       continue;
     own++;
     kept += ct_box_contains (&to, c.x, c.y);

@@ -623,19 +623,21 @@ START_TEST (test_held_shift_keeps_its_corners)
    * so the box stays; still like the background, or inside the box after
    * the shift, or outside the box before it, it does not hold the box;
    * nor does it where the image pans at 10 px a frame and it moves 1 px
-   * less (the ground's parallax). */
+   * less (the ground's parallax), nor where it moves against the box (a
+   * corner passed to another walker). */
   static search_fixture f;
   search_fixture_init (&f, 1);
   ct_box off = { 27, 21.5f, 16, 16 };
-  const float xs[5] = { 41, 41, 35, 44, 41 }, vxs[5] = { 2, 0, 2, 2, 9 };
-  for (int c = 0; c < 5; c++) {
+  const float xs[6] = { 41, 41, 35, 44, 41, 41 };
+  const float vxs[6] = { 2, 0, 2, 2, 9, 2 }, box_vxs[6] = { 2, 0, 2, 2, 9, -2 };
+  for (int c = 0; c < 6; c++) {
     f.obs.dominant.x = c == 4 ? 10.0f : 0.0f;
     ct_pt est = { xs[c], 30 }, particle = est;
     f.followed = true;
     f.assoc = (ct_corner_assoc) { .vx = vxs[c] };
     ct_target tg = { .box = off, .model = f.model, .est = &est,
       .particles = &particle, .followed = &f.followed, .assoc = &f.assoc,
-      .proposed = { -5.0f, 0.0f } };
+      .proposed = { -5.0f, 0.0f }, .box_vx = box_vxs[c] };
     ct_target_search_box (&tg, &f.obs, &f.ctx, off, CT_SEARCH_HELD);
     ck_assert_float_lt (tg.proposed.x, -4.0f);
     if (c == 0) {
