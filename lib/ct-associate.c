@@ -6,6 +6,12 @@
 
 #include <math.h>
 
+double
+ct_alike_tolerance (const ct_params *p, double speed)
+{
+  return fmax (p->reassoc_motion, p->motion_ratio * speed);
+}
+
 bool
 ct_feature_live (const ct_klt_feature *f)
 {
@@ -169,7 +175,7 @@ target_motion (const ct_target *tg, const ct_observation *obs,
     m.vx = tg->box_vx + obs->camera.x;
     m.vy = tg->box_vy + obs->camera.y;
   }
-  double tol = fmax (p->reassoc_motion, p->motion_ratio * hypot (m.vx, m.vy));
+  double tol = ct_alike_tolerance (p, hypot (m.vx, m.vy));
   m.tol2 = tol * tol;
   return m;
 }

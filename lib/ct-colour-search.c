@@ -43,11 +43,11 @@ surround_allows (const ct_target *tg, const ct_observation *obs,
 }
 
 /* Whether motion (dx, dy) is alike to (rx, ry) by the re-association's
- * tolerance: reassoc_motion, or motion_ratio of the reference's speed. */
+ * tolerance, of the reference's speed. */
 static bool
 alike (double dx, double dy, double rx, double ry, const ct_params *p)
 {
-  double tol = fmax (p->reassoc_motion, p->motion_ratio * hypot (rx, ry));
+  double tol = ct_alike_tolerance (p, hypot (rx, ry));
   double ex = dx - rx, ey = dy - ry;
   return ex * ex + ey * ey <= tol * tol;
 }

@@ -653,6 +653,10 @@ bool ct_in_boxes (const ct_box *boxes, int n, float x, float y);
 bool ct_feature_taken (const ct_target *tg, int n, const ct_step_ctx *ctx,
     uint32_t id);
 
+/* How far two motions may differ and still be alike, the one moving at
+ * speed px a frame: reassoc_motion, or motion_ratio of the speed. */
+double ct_alike_tolerance (const ct_params *p, double speed);
+
 /* Chooses each corner's branch of eq. 5 into tg->proposal and updates its
  * association. */
 void ct_target_choose_proposals (ct_target *tg, const ct_observation *obs,

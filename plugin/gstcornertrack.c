@@ -1017,10 +1017,10 @@ gst_corner_track_class_init (GstCornerTrackClass * klass)
    * on a better match the box and its corners move there (while KLT follows
    * two corners or more, only when the frame before's search pulled the
    * same way, and when the shifted box keeps half or more of the followed
-   * corners inside it that move unlike the background). It keeps the box
-   * on targets KLT cannot follow: motion blur, smooth objects, walkers
-   * whose box holds more background corners than their own
-   * (docs/evaluation.md).
+   * corners inside it that move unlike the background and like the box).
+   * It keeps the box on targets KLT cannot follow: motion blur, smooth
+   * objects, walkers whose box holds more background corners than their
+   * own (docs/evaluation.md).
    */
   g_object_class_install_property (gobject_class, PROP_COLOUR_SEARCH,
       g_param_spec_enum ("colour-search", "Colour search",
