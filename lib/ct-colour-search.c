@@ -42,12 +42,10 @@ surround_allows (const ct_target *tg, const ct_observation *obs,
   return there >= ct_bhattacharyya (hist_b, tg->surround);
 }
 
-/* Whether motion (dx, dy) is alike to (rx, ry) by the re-association's
- * tolerance, of the reference's speed. */
+/* Whether motion (dx, dy) lies within tol of (rx, ry). */
 static bool
-alike (double dx, double dy, double rx, double ry, const ct_params *p)
+within (double dx, double dy, double rx, double ry, double tol)
 {
-  double tol = ct_alike_tolerance (p, hypot (rx, ry));
   double ex = dx - rx, ey = dy - ry;
   return ex * ex + ey * ey <= tol * tol;
 }
@@ -66,14 +64,17 @@ static bool
 keeps_its_corners (const ct_target *tg, const ct_observation *obs,
     const ct_params *p, ct_box b, ct_box to)
 {
+  double still = ct_alike_tolerance (p,
+      hypot (obs->dominant.x, obs->dominant.y));
+  double with_box = ct_alike_tolerance (p, hypot (tg->box_vx, tg->box_vy));
   int own = 0, kept = 0;
   for (int i = 0; i < p->n_corners; i++) {
     ct_pt c = tg->est[i];
     const ct_corner_assoc *a = &tg->assoc[i];
     if (!tg->followed[i] || !ct_box_contains (&b, c.x, c.y)
-        || alike (a->vx + obs->camera.x, a->vy + obs->camera.y,
-            obs->dominant.x, obs->dominant.y, p)
-        || !alike (a->vx, a->vy, tg->box_vx, tg->box_vy, p))
+        || within (a->vx + obs->camera.x, a->vy + obs->camera.y,
+            obs->dominant.x, obs->dominant.y, still)
+        || !within (a->vx, a->vy, tg->box_vx, tg->box_vy, with_box))
       continue;
     own++;
     kept += ct_box_contains (&to, c.x, c.y);
